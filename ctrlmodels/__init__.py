@@ -1,0 +1,17 @@
+"""ctrlmodels: the physical models of the chapter "Physical System Modeling".
+
+Every model is an immutable object built from physical parameters in SI
+units (or pint quantities) and answers in python-control objects.
+"""
+
+from .analysis import DAMPING_CLASSES, StepMetrics, classify_damping
+from .electrical import (ActiveLowPass, Differentiator, FilteredDifferentiator, Impedance,
+                         Integrator, InvertingAmplifier, InvertingStage, OpAmpPID, RCCircuit,
+                         RLCircuit, SeriesRLC)
+
+__all__ = [
+    "DAMPING_CLASSES", "StepMetrics", "classify_damping",
+    "ActiveLowPass", "Differentiator", "FilteredDifferentiator", "Impedance", "Integrator",
+    "InvertingAmplifier", "InvertingStage", "OpAmpPID", "RCCircuit", "RLCircuit", "SeriesRLC",
+]
+__version__ = "0.1.0"

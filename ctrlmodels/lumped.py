@@ -1,0 +1,158 @@
+"""Linear lumped models: the shared machinery behind ``tf()``, ``ss()`` and ``derive()``.
+
+A subclass is a frozen dataclass of physical parameters (see
+:func:`ctrlmodels._params.param`) with a classmethod ``laws()`` returning its
+:class:`~ctrlmodels.derivation.Laws`.  :class:`FirstOrder` and
+:class:`SecondOrder` add the analysis of the default transfer function.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import ClassVar
+
+import control
+import numpy as np
+
+from . import analysis
+from ._params import Model
+from .derivation import (Laws, coefficient_function, derive_from_laws, matrix_function,
+                         transfer_function)
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True, slots=True)
+class LumpedModel(Model):
+    """A linear lumped model defined by its element and conservation laws."""
+
+    default_input: ClassVar[str]
+    default_output: ClassVar[str]
+    title: ClassVar[str]
+
+    @classmethod
+    def laws(cls) -> Laws:
+        raise NotImplementedError
+
+    @classmethod
+    def outputs(cls) -> tuple[str, ...]:
+        """Names of the signals that can be asked for as outputs."""
+        laws = cls.laws()
+        return tuple(sig.name for sig in laws.signals if sig.name not in laws.inputs)
+
+    def _check_output(self, output: str | None) -> str:
+        output = self.default_output if output is None else output
+        if output not in self.outputs():
+            raise ValueError(f"output must be one of {', '.join(self.outputs())}, got {output!r}")
+        return output
+
+    def tf(self, output: str | None = None) -> control.TransferFunction:
+        """Transfer function from the input to ``output`` (default output if None).
+
+        Returns
+        -------
+        control.TransferFunction
+            Monic denominator; ``inputs`` and ``outputs`` carry the signal names.
+        """
+        output = self._check_output(output)
+        num, den = coefficient_function(type(self), self.default_input, output)(self.values())
+        return control.tf(num, den, inputs=self.default_input, outputs=output,
+                          name=f"{type(self).__name__}: {output}/{self.default_input}")
+
+    def ss(self, outputs: str | tuple[str, ...] | list[str] | None = None) -> control.StateSpace:
+        """State-space model with the laws' states, all inputs and the given outputs."""
+        outputs = (self.default_output,) if outputs is None else outputs
+        outputs = (outputs,) if isinstance(outputs, str) else tuple(outputs)
+        outputs = tuple(self._check_output(o) for o in outputs)
+        laws = self.laws()
+        A, B, C, D = matrix_function(type(self), outputs)(self.values())
+        return control.ss(A, B, C, D, inputs=list(laws.inputs), outputs=list(outputs),
+                          states=list(laws.states), name=type(self).__name__)
+
+    def tf_symbolic(self, output: str | None = None):
+        """The transfer function as a sympy expression in ``s`` and the parameter symbols."""
+        return transfer_function(self.laws(), self.default_input, self._check_output(output))
+
+    def derive(self, output: str | None = None):
+        """Step-by-step derivation of the transfer function from the laws."""
+        output = self._check_output(output)
+        return derive_from_laws(f"{self.title}: deriving the transfer function", self.laws(),
+                                self.default_input, output)
+
+    def _denominator(self) -> np.ndarray:
+        return coefficient_function(type(self), self.default_input, self.default_output)(
+            self.values())[1]
+
+    def dc_gain(self, output: str | None = None) -> float:
+        """Steady-state output per unit constant input (inf for an integrating output)."""
+        num, den = coefficient_function(type(self), self.default_input,
+                                        self._check_output(output))(self.values())
+        return math.inf if den[-1] == 0 else float(num[-1] / den[-1])
+
+    def poles(self) -> np.ndarray:
+        """Poles [rad/s] of the default transfer function, sorted by real part, then imaginary."""
+        roots = np.roots(self._denominator())
+        return roots[np.lexsort((roots.imag, -roots.real))]
+
+
+class FirstOrder:
+    """Analysis of a default transfer function K/(tau s + 1)."""
+
+    __slots__ = ()
+
+    @property
+    def tau(self) -> float:
+        """Time constant [s]."""
+        den = self._denominator()
+        return float(den[0] / den[1])
+
+    @property
+    def pole(self) -> float:
+        """The pole -1/tau [rad/s]."""
+        return -1 / self.tau
+
+    @property
+    def cutoff_frequency(self) -> float:
+        """Corner (-3 dB) frequency 1/tau [rad/s]."""
+        return 1 / self.tau
+
+    def step_metrics(self) -> analysis.StepMetrics:
+        """Exact step metrics of the default output (conventions in :mod:`ctrlmodels.analysis`)."""
+        return analysis.first_order_metrics(self.tau)
+
+
+class SecondOrder:
+    """Analysis of a default transfer function K wn²/(s² + 2 zeta wn s + wn²)."""
+
+    __slots__ = ()
+
+    @property
+    def wn(self) -> float:
+        """Undamped natural frequency [rad/s]."""
+        return math.sqrt(self._denominator()[2])
+
+    @property
+    def zeta(self) -> float:
+        """Damping ratio [-]."""
+        _, a1, a0 = self._denominator()
+        return float(a1 / (2 * math.sqrt(a0)))
+
+    @property
+    def damping(self) -> str:
+        """'undamped', 'underdamped', 'critically damped' or 'overdamped'."""
+        return analysis.classify_damping(self.zeta)
+
+    @property
+    def wd(self) -> float:
+        """Damped natural frequency wn·sqrt(1 - zeta²) [rad/s]; 0 unless underdamped."""
+        if self.damping not in ("undamped", "underdamped"):
+            return 0.0
+        return self.wn * math.sqrt(1 - self.zeta**2)
+
+    @property
+    def damped_period(self) -> float:
+        """Period of the damped oscillation 2π/wd [s]; inf when it does not oscillate."""
+        return 2 * math.pi / self.wd if self.wd > 0 else math.inf
+
+    def step_metrics(self) -> analysis.StepMetrics:
+        """Exact step metrics of the default output (conventions in :mod:`ctrlmodels.analysis`)."""
+        return analysis.second_order_metrics(self.wn, self.zeta)
