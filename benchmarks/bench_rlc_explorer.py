@@ -1,0 +1,120 @@
+"""One slider move of the RLC explorer against the naive `interact` baseline.
+
+Both are measured in the same run on the same parameter sequence: a random
+walk of slider steps (1/50 decade), as a student dragging R, L or C makes.
+
+* explorer: ``RLCExplorer.update`` on its ipympl canvas with a front end
+  assumed connected (``syncing_data_url`` off, as after the browser's
+  'initialized' message): compute the response, update the artists, blit,
+  and encode the PNG diff that ipympl sends to the browser.
+* baseline: ``ipywidgets.interactive`` calling a function that does what a
+  naive notebook does with the inline backend on each move:
+  ``control.step_response`` of the model's transfer function, a new figure,
+  plot, and the inline backend's render (``print_figure`` to PNG with
+  ``bbox_inches="tight"``), then close.
+
+Prints medians and 90th percentiles [ms] and the ratio of medians.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import math
+import time
+
+import control
+import ipywidgets as widgets
+import matplotlib
+from IPython.core.pylabtools import print_figure
+
+matplotlib.use("agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from ctrlmodels import SeriesRLC  # noqa: E402
+from ctrlmodels.microsims import RLCExplorer  # noqa: E402
+from ctrlmodels.microsims.rlc_explorer import RANGES  # noqa: E402
+
+MOVES = 200
+
+
+def slider_walk(moves: int, seed: int = 1) -> list[dict]:
+    """Parameter sets visited by dragging one slider at a time, one step per move."""
+    rng = np.random.default_rng(seed)
+    position = {"R": math.log10(100.0), "L": math.log10(0.1), "C": math.log10(10e-6)}
+    walk, name, direction = [], "R", 1
+    for _ in range(moves):
+        if rng.random() < 0.05:                      # let go, grab another slider
+            name, direction = rng.choice(["R", "L", "C"]), rng.choice([-1, 1])
+        low, high = (math.log10(x) for x in RANGES[name])
+        step = direction / 50
+        if not low <= position[name] + step <= high:
+            direction = -direction
+            step = -step
+        position[name] += step
+        walk.append({k: 10.0**v for k, v in position.items()})
+    return walk
+
+
+def time_each(action, walk) -> np.ndarray:
+    times = []
+    for values in walk:
+        start = time.perf_counter()
+        action(values)
+        times.append(time.perf_counter() - start)
+    return np.array(times) * 1e3
+
+
+def naive_plot(R: float, L: float, C: float) -> None:
+    response = control.step_response(SeriesRLC(R=R, L=L, C=C).tf())
+    fig, ax = plt.subplots()
+    ax.plot(response.time, response.outputs)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("v_C [V]")
+    print_figure(fig, "png", bbox_inches="tight")      # what the inline backend does
+    plt.close(fig)
+
+
+def baseline_widget():
+    sliders = {name: widgets.FloatLogSlider(value=value, min=-7, max=4)
+               for name, value in {"R": 100.0, "L": 0.1, "C": 10e-6}.items()}
+    with contextlib.redirect_stdout(io.StringIO()):
+        box = widgets.interactive(naive_plot, **sliders)
+
+    def move(values):
+        # only the slider that moved fires; outside a kernel the Output widget
+        # prints terminal escapes, which are discarded
+        with contextlib.redirect_stdout(io.StringIO()):
+            for slider, name in zip(box.kwargs_widgets, ("R", "L", "C"), strict=True):
+                slider.value = values[name]
+    return move
+
+
+def main() -> None:
+    walk = slider_walk(MOVES)
+    explorer = RLCExplorer()
+    explorer.fig.canvas.syncing_data_url = False       # as with a browser connected
+    spans = []
+
+    def explorer_move(values):
+        explorer.update(**values)
+        spans.append(explorer.readouts["span"])
+
+    baseline_move = baseline_widget()
+    for values in walk[:3]:                             # warm up both paths
+        explorer_move(values)
+        baseline_move(values)
+    ours = time_each(explorer_move, walk)
+    base = time_each(baseline_move, walk)
+    axis_changes = sum(a != b for a, b in zip(spans, spans[1:], strict=False))
+    print(f"RLC explorer, {len(walk)} slider moves "
+          f"({axis_changes} of them rescaled the time axis: full redraw)")
+    for label, t in (("explorer (compute + blit + PNG diff)", ours),
+                     ("baseline (interact + inline, new figure)", base)):
+        print(f"  {label:42s} median {np.median(t):7.2f} ms   p90 {np.percentile(t, 90):7.2f} ms")
+    print(f"  ratio of medians (baseline / explorer): {np.median(base) / np.median(ours):.1f}x")
+
+
+if __name__ == "__main__":
+    main()

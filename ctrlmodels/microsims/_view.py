@@ -1,0 +1,216 @@
+"""Pieces every microsim view shares: the figure, fast redraws, the static picture.
+
+A view draws its static parts once and marks the parts that change as
+*animated*; a slider move restores the cached background and redraws only
+those artists (blitting), instead of rendering the whole figure again.
+With ipympl the figure is a live canvas widget; without it, the view
+degrades to a PNG image widget re-rendered on each change.
+"""
+
+from __future__ import annotations
+
+import base64
+import io
+import math
+import struct
+import zlib
+
+import ipywidgets as widgets
+import numpy as np
+from matplotlib.figure import Figure
+
+try:
+    from ipympl.backend_nbagg import Canvas as _IpymplCanvas
+    from ipympl.backend_nbagg import FigureManager as _IpymplManager
+except ImportError:  # pragma: no cover - ipympl is a dependency, but degrade without it
+    _IpymplCanvas = None
+
+
+def fast_png(rgba: np.ndarray, level: int = 1) -> bytes:
+    """Encode an (h, w, 4) uint8 array as PNG: no row filters, fast zlib.
+
+    About twice as fast as Pillow's default for the mostly-empty diff frames
+    ipympl sends after a blit; the file is larger, which on a local
+    connection costs less than the encoding saves.
+    """
+    h, w, _ = rgba.shape
+    raw = np.zeros((h, 1 + 4 * w), np.uint8)       # a 0 byte (no filter) before each row
+    raw[:, 1:] = rgba.reshape(h, -1)
+
+    def chunk(tag: bytes, data: bytes) -> bytes:
+        return (struct.pack(">I", len(data)) + tag + data
+                + struct.pack(">I", zlib.crc32(tag + data)))
+
+    header = struct.pack(">IIBBBBB", w, h, 8, 6, 0, 0, 0)   # 8-bit RGBA
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header)
+            + chunk(b"IDAT", zlib.compress(raw.tobytes(), level)) + chunk(b"IEND", b""))
+
+
+if _IpymplCanvas is not None:
+    class FastCanvas(_IpymplCanvas):
+        """ipympl's canvas with a faster encoder for the frames it sends.
+
+        Same logic as matplotlib's ``FigureCanvasWebAggCore.get_diff_image``
+        (matplotlib 3.11), only the PNG encoding differs.
+        """
+
+        def get_diff_image(self):
+            if not self._png_is_old:
+                return None
+            pixels = np.asarray(self.get_renderer().buffer_rgba())
+            buff = pixels.view(np.uint32).squeeze(2)
+            if (self._force_full or buff.shape != self._last_buff.shape
+                    or (pixels[:, :, 3] != 255).any()):
+                self.set_image_mode("full")
+                output = buff
+            else:
+                self.set_image_mode("diff")
+                output = np.where(buff != self._last_buff, buff, 0)
+            self._last_buff = buff.copy()
+            self._force_full = False
+            self._png_is_old = False
+            return fast_png(output.view(np.uint8).reshape((*output.shape, 4)))
+
+REGIME_COLORS = {"overdamped": "#1f77b4", "critically damped": "#2ca02c",
+                 "underdamped": "#ff7f0e", "undamped": "#d62728"}
+
+
+def new_figure(figsize, use_ipympl: bool | None = None) -> Figure:
+    """A figure outside pyplot's state, on an ipympl canvas when available.
+
+    ``use_ipympl=None`` picks ipympl if it is installed; False gives a plain
+    Agg canvas (the view then shows a PNG image widget).
+    """
+    fig = Figure(figsize=figsize, dpi=100, layout=None)
+    if use_ipympl is None:
+        use_ipympl = _IpymplCanvas is not None
+    if use_ipympl:
+        canvas = FastCanvas(fig)
+        _IpymplManager(canvas, 0)
+        canvas.toolbar_visible = False
+        canvas.header_visible = False
+        canvas.footer_visible = False
+        canvas.resizable = False
+        canvas.capture_scroll = False
+    else:
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        FigureCanvasAgg(fig)
+    return fig
+
+
+def is_widget_canvas(fig: Figure) -> bool:
+    return isinstance(fig.canvas, widgets.DOMWidget)
+
+
+class Blitter:
+    """Redraws only the animated artists of a figure over a cached background."""
+
+    def __init__(self, fig: Figure, artists):
+        self.fig = fig
+        self.artists = list(artists)
+        for artist in self.artists:
+            artist.set_animated(True)
+        self._background = None
+        fig.canvas.mpl_connect("draw_event", self._on_draw)
+
+    def _on_draw(self, event):
+        self._background = self.fig.canvas.copy_from_bbox(self.fig.bbox)
+        self._draw_artists()
+
+    def _draw_artists(self):
+        for artist in self.artists:
+            if artist.get_visible() and (artist.axes is None or artist.axes.get_visible()):
+                self.fig.draw_artist(artist)
+
+    def full_redraw(self):
+        """Render everything again (after limits, ticks or visibility change)."""
+        self.fig.canvas.draw()
+
+    def update(self):
+        """Show the current state of the animated artists."""
+        if self._background is None:
+            self.fig.canvas.draw()          # first frame; captures the background
+            return
+        canvas = self.fig.canvas
+        canvas.restore_region(self._background)
+        self._draw_artists()
+        canvas.blit(self.fig.bbox)
+
+    def png(self) -> bytes:
+        """The whole figure, animated artists included, as PNG bytes."""
+        for artist in self.artists:
+            artist.set_animated(False)
+        try:
+            buffer = io.BytesIO()
+            self.fig.savefig(buffer, format="png")
+        finally:
+            for artist in self.artists:
+                artist.set_animated(True)
+        self._background = None             # savefig re-rendered the canvas
+        return buffer.getvalue()
+
+
+def log_slider(description: str, value: float, low: float, high: float,
+               fmt: str = ".3g", steps_per_decade: int = 50) -> widgets.FloatLogSlider:
+    """A logarithmic slider from ``low`` to ``high`` (values in the label's unit)."""
+    return widgets.FloatLogSlider(
+        value=value, base=10, min=math.log10(low), max=math.log10(high),
+        step=1 / steps_per_decade, description=description, readout_format=fmt,
+        continuous_update=True, style={"description_width": "initial"},
+        layout=widgets.Layout(width="330px"))
+
+
+NICE_MANTISSAS = (1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 8, 10)
+
+
+def nice_ceiling(x: float) -> float:
+    """The smallest round number (1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 8 times 10^k) >= x > 0."""
+    exponent = math.floor(math.log10(x))
+    for mantissa in NICE_MANTISSAS:
+        candidate = mantissa * 10.0**exponent
+        if candidate >= x * (1 - 1e-12):
+            return candidate
+    return 10.0 ** (exponent + 1)
+
+
+def time_unit(span: float) -> tuple[float, str]:
+    """(scale, label) to show times up to ``span`` [s] in s, ms or µs."""
+    if span <= 2e-3:
+        return 1e-6, "µs"
+    if span <= 2:
+        return 1e-3, "ms"
+    return 1.0, "s"
+
+
+def png_bundle(png: bytes, text: str) -> dict:
+    """A mime bundle holding a PNG picture and its plain-text description."""
+    return {"image/png": base64.b64encode(png).decode("ascii"), "text/plain": text}
+
+
+def static_panel(png: bytes, *html_parts: str) -> str:
+    """A kernel-free rendering of a microsim: the figure beside its panels."""
+    image = base64.b64encode(png).decode("ascii")
+    side = "".join(html_parts)
+    return ("<div style='display:flex;flex-wrap:wrap;gap:12px;align-items:flex-start'>"
+            "<img alt='microsim figure' style='max-width:100%' "
+            f"src='data:image/png;base64,{image}'/><div>{side}</div></div>")
+
+
+def html_table(rows) -> str:
+    """(label, value) rows as a small HTML table; values sit in ``td.readout`` cells."""
+    body = "".join(f"<tr><td style='padding-right:1em'>{k}</td><td class='readout'>{v}</td></tr>"
+                   for k, v in rows)
+    return f"<table style='font-size:13px'>{body}</table>"
+
+
+_PREFIXES = ((1e6, "M"), (1e3, "k"), (1.0, ""), (1e-3, "m"), (1e-6, "µ"), (1e-9, "n"))
+
+
+def eng(value: float, unit: str) -> str:
+    """``1e-5, "F"`` -> ``"10 µF"``: three significant figures with an SI prefix."""
+    if not math.isfinite(value):
+        return "∞"
+    for factor, prefix in _PREFIXES:
+        if abs(value) >= factor:
+            return f"{value / factor:.3g} {prefix}{unit}"
+    return f"{value:.3g} {unit}"
