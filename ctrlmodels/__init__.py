@@ -5,9 +5,19 @@ units (or pint quantities) and answers in python-control objects.
 """
 
 from .analysis import DAMPING_CLASSES, StepMetrics, classify_damping
-from .electrical import (ActiveLowPass, Differentiator, FilteredDifferentiator, Impedance,
-                         Integrator, InvertingAmplifier, InvertingStage, OpAmpPID, RCCircuit,
-                         RLCircuit, SeriesRLC)
+from .electrical import (
+                         ActiveLowPass,
+                         Differentiator,
+                         FilteredDifferentiator,
+                         Impedance,
+                         Integrator,
+                         InvertingAmplifier,
+                         InvertingStage,
+                         OpAmpPID,
+                         RCCircuit,
+                         RLCircuit,
+                         SeriesRLC,
+)
 
 __all__ = [
     "DAMPING_CLASSES", "StepMetrics", "classify_damping",

@@ -14,8 +14,17 @@ import control
 import sympy
 
 from ._params import Model, check_value, param
-from .derivation import (Derivation, Laws, Signal, Step, laplace_signal, monic_coefficients,
-                         parameter_symbols, s, time_signal)
+from .derivation import (
+    Derivation,
+    Laws,
+    Signal,
+    Step,
+    laplace_signal,
+    monic_coefficients,
+    parameter_symbols,
+    s,
+    time_signal,
+)
 from .lumped import FirstOrder, LumpedModel, SecondOrder
 
 # --------------------------------------------------------------------------- impedances
@@ -91,15 +100,15 @@ _V = "V"
 class RCCircuit(FirstOrder, LumpedModel):
     """Series RC circuit driven by a voltage source.
 
+    The default output is the capacitor voltage ``v_C``; ``v_R`` and the loop
+    current ``i`` are available: ``tf("i")``.
+
     Parameters
     ----------
     R : float
         Resistance [Ω], > 0.
     C : float
         Capacitance [F], > 0.
-
-    The default output is the capacitor voltage ``v_C``; ``v_R`` and the loop
-    current ``i`` are available: ``tf("i")``.
 
     Examples
     --------
@@ -133,15 +142,15 @@ class RCCircuit(FirstOrder, LumpedModel):
 class RLCircuit(FirstOrder, LumpedModel):
     """Series RL circuit driven by a voltage source.
 
+    The default output is the resistor voltage ``v_R``; ``v_L`` and the loop
+    current ``i`` are available.
+
     Parameters
     ----------
     R : float
         Resistance [Ω], > 0.
     L : float
         Inductance [H], > 0.
-
-    The default output is the resistor voltage ``v_R``; ``v_L`` and the loop
-    current ``i`` are available.
 
     Examples
     --------
@@ -174,6 +183,9 @@ class RLCircuit(FirstOrder, LumpedModel):
 class SeriesRLC(SecondOrder, LumpedModel):
     """Series RLC circuit driven by a voltage source.
 
+    The default output is the capacitor voltage ``v_C``; ``v_R``, ``v_L``
+    and the loop current ``i`` are available.
+
     Parameters
     ----------
     R : float
@@ -182,9 +194,6 @@ class SeriesRLC(SecondOrder, LumpedModel):
         Inductance [H], > 0.
     C : float
         Capacitance [F], > 0.
-
-    The default output is the capacitor voltage ``v_C``; ``v_R``, ``v_L``
-    and the loop current ``i`` are available.
 
     Examples
     --------

@@ -17,8 +17,13 @@ import numpy as np
 
 from . import analysis
 from ._params import Model
-from .derivation import (Laws, coefficient_function, derive_from_laws, matrix_function,
-                         transfer_function)
+from .derivation import (
+    Laws,
+    coefficient_function,
+    derive_from_laws,
+    matrix_function,
+    transfer_function,
+)
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True, slots=True)

@@ -1,0 +1,322 @@
+"""Parameter checking of every model in ctrlmodels.electrical.
+
+The tables are built from ``cls.parameters()`` so that a new field gets the
+whole battery of bad inputs without anyone remembering to add it.  What the
+right unit and rule *are* is written out here, independently of the code:
+a field named ``R...`` is a resistance in ohm, ``C...`` a capacitance in
+farad, ``L...`` an inductance in henry; every component value must be > 0,
+except the resistance of the series RLC circuit, where R = 0 is the
+chapter's undamped case.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import inspect
+import math
+import re
+from fractions import Fraction
+
+import numpy as np
+import pint
+import pytest
+
+from ctrlmodels import electrical
+from ctrlmodels._params import Model
+from ctrlmodels.electrical import Impedance, OpAmpPID, SeriesRLC
+
+ureg = pint.UnitRegistry()
+
+MODEL_CLASSES = [cls for _, cls in inspect.getmembers(electrical, inspect.isclass)
+                 if issubclass(cls, Model) and cls.__module__ == electrical.__name__
+                 and not cls.__name__.startswith("_")]
+
+# the SI unit of a component value, by the letter of its symbol (chapter's table)
+UNIT_BY_LETTER = {"R": "ohm", "C": "farad", "L": "henry"}
+# a quantity in a non-SI spelling of the right unit and its value in SI units
+QUANTITY_BY_LETTER = {
+    "R": (10 * ureg.kohm, 1e4),
+    "C": (0.1 * ureg.uF, 1e-7),
+    "L": (2.5 * ureg.mH, 2.5e-3),
+}
+NONNEGATIVE = {("SeriesRLC", "R")}      # R = 0 gives the undamped RLC circuit
+
+
+def expected_unit(name: str) -> str:
+    return UNIT_BY_LETTER[name[0]]
+
+
+def expected_rule(cls, name: str) -> str:
+    return ">= 0" if (cls.__name__, name) in NONNEGATIVE else "> 0"
+
+
+def valid_kwargs(cls) -> dict[str, float]:
+    return {name: 1.0 for name in cls.parameters()}
+
+
+FIELDS = [pytest.param(cls, name, id=f"{cls.__name__}.{name}")
+          for cls in MODEL_CLASSES for name in cls.parameters()]
+
+
+def with_values(values):
+    return [pytest.param(cls, name, value, id=f"{cls.__name__}.{name}={value!r}")
+            for cls in MODEL_CLASSES for name in cls.parameters() for value in values]
+
+
+def build(cls, name, value):
+    return cls(**{**valid_kwargs(cls), name: value})
+
+
+# ---------------------------------------------------------------- the set of models
+
+
+def test_every_public_model_of_the_chapter_is_checked():
+    names = {cls.__name__ for cls in MODEL_CLASSES}
+    assert names == {"RCCircuit", "RLCircuit", "SeriesRLC", "InvertingAmplifier", "Integrator",
+                     "Differentiator", "FilteredDifferentiator", "ActiveLowPass", "OpAmpPID"}
+
+
+@pytest.mark.parametrize(("cls", "name"), FIELDS)
+def test_declared_unit_is_the_si_unit_of_the_symbol(cls, name):
+    assert cls.parameters()[name]["unit"] == expected_unit(name)
+
+
+@pytest.mark.parametrize(("cls", "name"), FIELDS)
+def test_declared_rule(cls, name):
+    rule = "nonnegative" if (cls.__name__, name) in NONNEGATIVE else "positive"
+    assert cls.parameters()[name]["rule"] == rule
+
+
+# ---------------------------------------------------------------- bad values
+
+
+@pytest.mark.parametrize(("cls", "name", "value"), with_values([-2.0, -1e-30, -5]))
+def test_negative_value_is_refused(cls, name, value):
+    message = (rf"{name} must be {re.escape(expected_rule(cls, name))} "
+               rf"\[{expected_unit(name)}\], got {re.escape(repr(float(value)))}")
+    with pytest.raises(ValueError, match=message):
+        build(cls, name, value)
+
+
+@pytest.mark.parametrize(("cls", "name"), FIELDS)
+def test_zero_is_refused_unless_nonnegative(cls, name):
+    if (cls.__name__, name) in NONNEGATIVE:
+        assert getattr(build(cls, name, 0), name) == 0.0
+    else:
+        with pytest.raises(ValueError, match=rf"{name} must be > 0 \[{expected_unit(name)}\], "
+                                             r"got 0\.0"):
+            build(cls, name, 0)
+
+
+@pytest.mark.parametrize(("cls", "name", "value"), with_values([math.nan, math.inf, -math.inf]))
+def test_non_finite_value_is_refused(cls, name, value):
+    message = rf"{name} must be finite \[{expected_unit(name)}\], got {re.escape(repr(value))}"
+    with pytest.raises(ValueError, match=message):
+        build(cls, name, value)
+
+
+BAD_TYPES = [1 + 0j, 2j, True, False, "1", None, np.array([1.0]), np.array(1.0),
+             np.array([1.0, 2.0]), np.True_, [1.0]]
+
+
+@pytest.mark.parametrize(("cls", "name", "value"), with_values(BAD_TYPES))
+def test_wrong_type_is_refused(cls, name, value):
+    message = (rf"{name} must be a real number in \[{expected_unit(name)}\], "
+               rf"got {re.escape(repr(value))} of type {type(value).__name__}")
+    with pytest.raises(TypeError, match=message):
+        build(cls, name, value)
+
+
+# ---------------------------------------------------------------- accepted values
+
+
+@pytest.mark.parametrize(("cls", "name", "value"),
+                         with_values([3, 2.5, np.float64(2.5), np.int64(3), np.float32(0.5),
+                                      Fraction(1, 4)]))
+def test_real_numbers_are_stored_as_plain_floats(cls, name, value):
+    stored = getattr(build(cls, name, value), name)
+    assert type(stored) is float
+    assert stored == pytest.approx(float(value), rel=1e-15, abs=0)
+
+
+@pytest.mark.parametrize(("cls", "name"), FIELDS)
+def test_pint_quantity_is_converted_to_si(cls, name):
+    quantity, si_value = QUANTITY_BY_LETTER[name[0]]
+    stored = getattr(build(cls, name, quantity), name)
+    assert type(stored) is float
+    assert stored == pytest.approx(si_value, rel=1e-12, abs=0)
+
+
+@pytest.mark.parametrize(("cls", "name"), FIELDS)
+def test_pint_quantity_of_wrong_dimension_is_refused(cls, name):
+    with pytest.raises(ValueError, match=rf"{name} must be a quantity in {expected_unit(name)}"):
+        build(cls, name, 1.0 * ureg.meter)
+
+
+@pytest.mark.parametrize(("cls", "name"), FIELDS)
+def test_negative_pint_quantity_is_refused(cls, name):
+    quantity, _ = QUANTITY_BY_LETTER[name[0]]
+    with pytest.raises(ValueError, match=rf"{name} must be {re.escape(expected_rule(cls, name))}"):
+        build(cls, name, -quantity)
+
+
+def test_pint_quantity_in_si_spelling_of_a_derived_unit():
+    # 1 F = 1 s/ohm, 1 H = 1 ohm*s
+    rlc = SeriesRLC(R=0 * ureg.ohm, L=3 * ureg.ohm * ureg.ms, C=2 * ureg.us / ureg.ohm)
+    assert (rlc.R, rlc.L, rlc.C) == pytest.approx((0.0, 3e-3, 2e-6), rel=1e-12, abs=0)
+
+
+# ---------------------------------------------------------------- construction rules
+
+
+@pytest.mark.parametrize("cls", MODEL_CLASSES, ids=lambda c: c.__name__)
+def test_unknown_keyword_is_refused(cls):
+    with pytest.raises(TypeError, match="unexpected keyword argument 'X'"):
+        cls(**valid_kwargs(cls), X=1.0)
+
+
+@pytest.mark.parametrize("cls", MODEL_CLASSES, ids=lambda c: c.__name__)
+def test_positional_arguments_are_refused(cls):
+    with pytest.raises(TypeError):
+        cls(*valid_kwargs(cls).values())
+
+
+@pytest.mark.parametrize(("cls", "name"), FIELDS)
+def test_missing_parameter_is_refused(cls, name):
+    kwargs = valid_kwargs(cls)
+    del kwargs[name]
+    with pytest.raises(TypeError, match=f"'{name}'"):
+        cls(**kwargs)
+
+
+@pytest.mark.parametrize(("cls", "name"), FIELDS)
+def test_assignment_to_a_field_is_refused(cls, name):
+    model = cls(**valid_kwargs(cls))
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        setattr(model, name, 2.0)
+
+
+@pytest.mark.parametrize("cls", MODEL_CLASSES, ids=lambda c: c.__name__)
+def test_new_attributes_cannot_be_added(cls):
+    model = cls(**valid_kwargs(cls))
+    # CPython < 3.13.x raises TypeError here instead of FrozenInstanceError for frozen
+    # slotted dataclasses (python/cpython#105936); either way nothing is stored.
+    with pytest.raises((AttributeError, TypeError)):
+        model.extra = 1.0
+    assert not hasattr(model, "extra")
+
+
+@pytest.mark.parametrize(("cls", "name"), FIELDS)
+def test_replace_revalidates(cls, name):
+    model = cls(**valid_kwargs(cls))
+    with pytest.raises(ValueError, match=rf"{name} must be"):
+        dataclasses.replace(model, **{name: -1.0})
+
+
+@pytest.mark.parametrize(("cls", "name"), FIELDS)
+def test_replace_converts_quantities_and_leaves_the_original_alone(cls, name):
+    model = cls(**valid_kwargs(cls))
+    quantity, si_value = QUANTITY_BY_LETTER[name[0]]
+    variant = dataclasses.replace(model, **{name: quantity})
+    assert getattr(variant, name) == pytest.approx(si_value, rel=1e-12, abs=0)
+    assert getattr(model, name) == 1.0
+
+
+def test_models_with_equal_values_are_equal_and_hashable():
+    a = SeriesRLC(R=100, L=0.1, C=10e-6)
+    b = SeriesRLC(R=100.0 * ureg.ohm, L=0.1 * ureg.henry, C=np.float64(10e-6))
+    assert a == b
+    assert len({a, b}) == 1
+
+
+# ---------------------------------------------------------------- impedances
+
+
+@pytest.mark.parametrize(("factory", "name", "unit"), [
+    (Impedance.resistor, "R", "ohm"),
+    (Impedance.inductor, "L", "henry"),
+    (Impedance.capacitor, "C", "farad"),
+])
+@pytest.mark.parametrize(("value", "error", "message"), [
+    (-1, ValueError, r"must be > 0 \[{unit}\], got -1\.0"),
+    (0, ValueError, r"must be > 0 \[{unit}\], got 0\.0"),
+    (math.nan, ValueError, r"must be finite \[{unit}\], got nan"),
+    (math.inf, ValueError, r"must be finite \[{unit}\], got inf"),
+    ("1", TypeError, r"must be a real number in \[{unit}\], got '1'"),
+    (None, TypeError, r"must be a real number in \[{unit}\], got None"),
+    (True, TypeError, r"must be a real number in \[{unit}\], got True"),
+    (1j, TypeError, r"must be a real number in \[{unit}\], got 1j"),
+    (1.0 * ureg.meter, ValueError, r"must be a quantity in {unit}"),
+])
+def test_impedance_element_refuses_bad_value(factory, name, unit, value, error, message):
+    with pytest.raises(error, match=f"{name} " + message.format(unit=unit)):
+        factory(value)
+
+
+@pytest.mark.parametrize(("factory", "quantity", "expected"), [
+    (Impedance.resistor, 10 * ureg.kohm, 1e4),
+    (Impedance.inductor, 2.5 * ureg.mH, 2.5j * 1e-3),        # Z(1j) = j L
+    (Impedance.capacitor, 0.1 * ureg.uF, -1j / 1e-7),        # Z(1j) = 1/(j C)
+])
+def test_impedance_element_converts_quantity(factory, quantity, expected):
+    assert factory(quantity)(1j) == pytest.approx(expected, rel=1e-12, abs=0)
+
+
+# ---------------------------------------------------------------- named constructors
+
+
+@pytest.mark.parametrize(("kwargs", "error", "message"), [
+    ({"wn": 0.0}, ValueError, r"wn must be > 0 \[rad/s\], got 0\.0"),
+    ({"wn": -10.0}, ValueError, r"wn must be > 0 \[rad/s\], got -10\.0"),
+    ({"wn": math.nan}, ValueError, r"wn must be finite \[rad/s\], got nan"),
+    ({"wn": math.inf}, ValueError, r"wn must be finite \[rad/s\], got inf"),
+    ({"wn": "1"}, TypeError, r"wn must be a real number in \[rad/s\], got '1'"),
+    ({"wn": 1.0 * ureg.meter}, ValueError, r"wn must be a quantity in rad/s"),
+    ({"zeta": -0.1}, ValueError, r"zeta must be >= 0 \[dimensionless\], got -0\.1"),
+    ({"zeta": math.nan}, ValueError, r"zeta must be finite \[dimensionless\], got nan"),
+    ({"zeta": -math.inf}, ValueError, r"zeta must be finite \[dimensionless\], got -inf"),
+    ({"zeta": None}, TypeError, r"zeta must be a real number in \[dimensionless\], got None"),
+    ({"zeta": 0.5j}, TypeError, r"zeta must be a real number in \[dimensionless\], got 0\.5j"),
+    ({"L": 0.0}, ValueError, r"L must be > 0 \[henry\], got 0\.0"),
+    ({"L": -0.1}, ValueError, r"L must be > 0 \[henry\], got -0\.1"),
+    ({"L": False}, TypeError, r"L must be a real number in \[henry\], got False"),
+    ({"L": 1.0 * ureg.farad}, ValueError, r"L must be a quantity in henry"),
+])
+def test_from_wn_zeta_refuses_bad_input(kwargs, error, message):
+    with pytest.raises(error, match=message):
+        SeriesRLC.from_wn_zeta(**{"wn": 1000.0, "zeta": 0.5, "L": 0.1, **kwargs})
+
+
+def test_from_wn_zeta_accepts_zero_damping():
+    assert SeriesRLC.from_wn_zeta(wn=1000.0, zeta=0.0, L=0.1).R == 0.0
+
+
+def test_from_wn_zeta_accepts_quantities():
+    rlc = SeriesRLC.from_wn_zeta(wn=1 * ureg.krad / ureg.s, zeta=0.5, L=100 * ureg.mH)
+    # R = 2 zeta wn L, C = 1/(wn^2 L)
+    assert (rlc.R, rlc.C) == pytest.approx((100.0, 1e-5), rel=1e-12, abs=0)
+
+
+GAINS = {"Kp": 2.0, "Ki": 5.0, "Kd": 0.1, "tau_f": 1e-3}
+GAIN_UNITS = {"Kp": "dimensionless", "Ki": "1/s", "Kd": "s", "tau_f": "s", "R": "ohm"}
+
+
+@pytest.mark.parametrize("name", list(GAIN_UNITS))
+@pytest.mark.parametrize(("value", "error", "message"), [
+    (0.0, ValueError, r"must be > 0 \[{unit}\], got 0\.0"),
+    (-1.0, ValueError, r"must be > 0 \[{unit}\], got -1\.0"),
+    (math.nan, ValueError, r"must be finite \[{unit}\], got nan"),
+    (math.inf, ValueError, r"must be finite \[{unit}\], got inf"),
+    ("1", TypeError, r"must be a real number in \[{unit}\], got '1'"),
+    (None, TypeError, r"must be a real number in \[{unit}\], got None"),
+    (True, TypeError, r"must be a real number in \[{unit}\], got True"),
+    (np.array([1.0]), TypeError, r"must be a real number in \[{unit}\]"),
+])
+def test_from_gains_refuses_bad_input(name, value, error, message):
+    with pytest.raises(error, match=f"{name} " + message.format(unit=re.escape(GAIN_UNITS[name]))):
+        OpAmpPID.from_gains(**{**GAINS, name: value})
+
+
+def test_from_gains_refuses_gain_of_wrong_dimension():
+    with pytest.raises(ValueError, match="Kd must be a quantity in s"):
+        OpAmpPID.from_gains(**{**GAINS, "Kd": 0.1 * ureg.ohm})
