@@ -3,10 +3,12 @@
 Both are measured in the same run on the same parameter sequence: a random
 walk of slider steps (1/50 decade), as a student dragging R, L or C makes.
 
-* explorer: ``RLCExplorer.update`` on its ipympl canvas with a front end
-  assumed connected (``syncing_data_url`` off, as after the browser's
-  'initialized' message): compute the response, update the artists, blit,
-  and encode the PNG diff that ipympl sends to the browser.
+* explorer, compute + redraw: ``RLCExplorer.update`` on its ipympl canvas
+  with no front end listening: compute the response, update the artists and
+  blit them into the canvas buffer.
+* explorer, + frame for the browser: the same with a front end assumed
+  connected (``syncing_data_url`` off, as after the browser's 'initialized'
+  message), so each move also encodes the PNG diff ipympl sends.
 * baseline: ``ipywidgets.interactive`` calling a function that does what a
   naive notebook does with the inline backend on each move:
   ``control.step_response`` of the model's transfer function, a new figure,
@@ -57,13 +59,16 @@ def slider_walk(moves: int, seed: int = 1) -> list[dict]:
     return walk
 
 
-def time_each(action, walk) -> np.ndarray:
-    times = []
+def time_interleaved(actions, walk) -> list[np.ndarray]:
+    """Milliseconds per move of each action, taking turns move by move so that
+    a change in the machine's load hits all of them alike."""
+    times = [[] for _ in actions]
     for values in walk:
-        start = time.perf_counter()
-        action(values)
-        times.append(time.perf_counter() - start)
-    return np.array(times) * 1e3
+        for action, record in zip(actions, times, strict=True):
+            start = time.perf_counter()
+            action(values)
+            record.append(time.perf_counter() - start)
+    return [np.array(t) * 1e3 for t in times]
 
 
 def naive_plot(R: float, L: float, C: float) -> None:
@@ -95,25 +100,33 @@ def main() -> None:
     walk = slider_walk(MOVES)
     explorer = RLCExplorer()
     explorer.fig.canvas.syncing_data_url = False       # as with a browser connected
+    headless = RLCExplorer()
+    headless.fig.canvas.manager.web_sockets = []       # nobody to send frames to
     spans = []
 
     def explorer_move(values):
         explorer.update(**values)
         spans.append(explorer.readouts["span"])
 
+    def headless_move(values):
+        headless.update(**values)
+
     baseline_move = baseline_widget()
-    for values in walk[:3]:                             # warm up both paths
+    for values in walk[:3]:                             # warm up every path
         explorer_move(values)
+        headless_move(values)
         baseline_move(values)
-    ours = time_each(explorer_move, walk)
-    base = time_each(baseline_move, walk)
+    redraw, ours, base = time_interleaved([headless_move, explorer_move, baseline_move], walk)
     axis_changes = sum(a != b for a, b in zip(spans, spans[1:], strict=False))
     print(f"RLC explorer, {len(walk)} slider moves "
           f"({axis_changes} of them rescaled the time axis: full redraw)")
-    for label, t in (("explorer (compute + blit + PNG diff)", ours),
-                     ("baseline (interact + inline, new figure)", base)):
-        print(f"  {label:42s} median {np.median(t):7.2f} ms   p90 {np.percentile(t, 90):7.2f} ms")
-    print(f"  ratio of medians (baseline / explorer): {np.median(base) / np.median(ours):.1f}x")
+    for label, t in (("explorer: compute + redraw", redraw),
+                     ("explorer: + PNG frame for the browser", ours),
+                     ("baseline: interact + inline, new figure", base)):
+        print(f"  {label:40s} median {np.median(t):7.2f} ms   p90 {np.percentile(t, 90):7.2f} ms")
+    for label, t in (("compute + redraw", redraw), ("with the browser frame", ours)):
+        print(f"  ratio of medians, baseline / explorer {label}: "
+              f"{np.median(base) / np.median(t):.1f}x")
 
 
 if __name__ == "__main__":

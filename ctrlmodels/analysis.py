@@ -50,7 +50,8 @@ def second_order_step(wn: float, zeta: float, timepts) -> np.ndarray:
         wd = wn * math.sqrt(1 - zeta**2)
         return 1 - np.exp(-sigma * t) * (np.cos(wd * t) + sigma / wd * np.sin(wd * t))
     beta = wn * math.sqrt(zeta**2 - 1)
-    slow, fast = -sigma + beta, -sigma - beta       # the two real poles
+    fast = -sigma - beta                            # the two real poles; slow * fast = wn²
+    slow = wn**2 / fast                             # = -sigma + beta without cancellation
     # e^{-sigma t} (cosh(beta t) + sigma/beta sinh(beta t)), free of overflow:
     e_slow = np.exp(slow * t)
     growth = -e_slow * np.expm1((fast - slow) * t)        # e^{slow t} - e^{fast t}
@@ -87,8 +88,15 @@ def second_order_metrics(wn: float, zeta: float) -> StepMetrics:
     """Exact metrics of wn²/(s² + 2 zeta wn s + wn²), found by root bracketing.
 
     The step response is monotone between consecutive extrema (at multiples
-    of pi/wd), which gives every crossing its own bracket.
+    of pi/wd), which gives every crossing its own bracket.  Times scale as
+    1/wn, so they are found for wn = 1, where the root tolerances are relative.
     """
+    if wn != 1.0:
+        unit = second_order_metrics(1.0, zeta)
+        return dataclasses.replace(
+            unit, rise_time=unit.rise_time / wn, settling_time=unit.settling_time / wn,
+            peak_time=None if unit.peak_time is None else unit.peak_time / wn)
+
     def y(time):
         return float(second_order_step(wn, zeta, [time])[0])
 
@@ -129,8 +137,27 @@ def time_window(wn: float, zeta: float, periods: float = 10, time_constants: flo
     periods, so a lightly damped response is not squeezed into a blur.
     """
     if classify_damping(zeta) in ("critically damped", "overdamped"):
-        slow = wn * (zeta - math.sqrt(max(zeta**2 - 1, 0.0)))
+        slow = wn / (zeta + math.sqrt(max(zeta**2 - 1, 0.0)))   # |slow pole|, no cancellation
         return time_constants / slow
     wd = wn * math.sqrt(1 - zeta**2)
     span = periods * 2 * math.pi / wd
     return span if zeta == 0 else min(span, time_constants / (zeta * wn))
+
+
+def second_order_impulse(wn: float, zeta: float, timepts) -> np.ndarray:
+    """Unit-impulse response of wn²/(s² + 2 zeta wn s + wn²) at ``timepts`` [s] (1/s).
+
+    The time derivative of :func:`second_order_step`, in closed form per regime.
+    """
+    t = np.asarray(timepts, dtype=float)
+    regime = classify_damping(zeta)
+    if regime == "critically damped":
+        return wn**2 * t * np.exp(-wn * t)
+    if zeta < 1:
+        wd = wn * math.sqrt(1 - zeta**2)
+        return wn**2 / wd * np.exp(-zeta * wn * t) * np.sin(wd * t)
+    beta = wn * math.sqrt(zeta**2 - 1)
+    fast = -zeta * wn - beta
+    slow = wn**2 / fast
+    e_slow = np.exp(slow * t)
+    return wn**2 / (2 * beta) * -e_slow * np.expm1((fast - slow) * t)

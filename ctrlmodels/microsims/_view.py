@@ -43,7 +43,7 @@ def fast_png(rgba: np.ndarray, level: int = 1) -> bytes:
 
     header = struct.pack(">IIBBBBB", w, h, 8, 6, 0, 0, 0)   # 8-bit RGBA
     return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header)
-            + chunk(b"IDAT", zlib.compress(raw.tobytes(), level)) + chunk(b"IEND", b""))
+            + chunk(b"IDAT", zlib.compress(raw, level)) + chunk(b"IEND", b""))
 
 
 if _IpymplCanvas is not None:
@@ -171,6 +171,14 @@ def nice_ceiling(x: float) -> float:
         if candidate >= x * (1 - 1e-12):
             return candidate
     return 10.0 ** (exponent + 1)
+
+
+def keep_or_rescale(current: float | None, needed: float, slack: float = 3.0) -> float:
+    """Keep an axis limit while it holds ``needed`` with at most ``slack`` times to spare,
+    else the next round number: a dragged slider then rarely rescales (redraws) the axes."""
+    if current is not None and needed <= current <= slack * needed:
+        return current
+    return nice_ceiling(needed)
 
 
 def time_unit(span: float) -> tuple[float, str]:
