@@ -5,23 +5,17 @@ units (or pint quantities) and answers in python-control objects.
 """
 
 from .analysis import DAMPING_CLASSES, StepMetrics, classify_damping
-from .electrical import (
-                         ActiveLowPass,
-                         Differentiator,
-                         FilteredDifferentiator,
-                         Impedance,
-                         Integrator,
-                         InvertingAmplifier,
-                         InvertingStage,
-                         OpAmpPID,
-                         RCCircuit,
-                         RLCircuit,
-                         SeriesRLC,
-)
+from .electrical import (ActiveLowPass, Differentiator, FilteredDifferentiator, Impedance,
+                         Integrator, InvertingAmplifier, InvertingStage, OpAmpPID, RCCircuit,
+                         RLCircuit, SeriesRLC)
+from .mechanical import (LEVER_CLASSES, GearPair, GearTrain, Lever, MassSpringDamper, Pendulum,
+                         RotationalSystem)
 
 __all__ = [
     "DAMPING_CLASSES", "StepMetrics", "classify_damping",
     "ActiveLowPass", "Differentiator", "FilteredDifferentiator", "Impedance", "Integrator",
     "InvertingAmplifier", "InvertingStage", "OpAmpPID", "RCCircuit", "RLCircuit", "SeriesRLC",
+    "LEVER_CLASSES", "GearPair", "GearTrain", "Lever", "MassSpringDamper", "Pendulum",
+    "RotationalSystem",
 ]
 __version__ = "0.1.0"

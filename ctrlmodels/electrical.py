@@ -227,7 +227,7 @@ class SeriesRLC(SecondOrder, LumpedModel):
 
     @classmethod
     def from_wn_zeta(cls, wn: float, zeta: float, L: float) -> SeriesRLC:
-        """The circuit with natural frequency wn [rad/s], damping ratio zeta [-] and inductance L [H].
+        """The circuit with natural frequency wn [rad/s], damping ratio zeta [-], inductance L [H].
 
         Inverts wn² = 1/(LC) and 2 zeta wn = R/L.
         """
@@ -432,7 +432,8 @@ class FilteredDifferentiator(_OpAmpCircuit):
 
     @staticmethod
     def _impedances(p):
-        return Impedance.resistor(p["R_s"]) + Impedance.capacitor(p["C"]), Impedance.resistor(p["R"])
+        series_input = Impedance.resistor(p["R_s"]) + Impedance.capacitor(p["C"])
+        return series_input, Impedance.resistor(p["R"])
 
     @property
     def tau_f(self) -> float:
@@ -475,7 +476,8 @@ class ActiveLowPass(_OpAmpCircuit):
 
     @staticmethod
     def _impedances(p):
-        return Impedance.resistor(p["R_in"]), Impedance.resistor(p["R_f"]) | Impedance.capacitor(p["C_f"])
+        feedback = Impedance.resistor(p["R_f"]) | Impedance.capacitor(p["C_f"])
+        return Impedance.resistor(p["R_in"]), feedback
 
     @property
     def dc_gain(self) -> float:

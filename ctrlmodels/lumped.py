@@ -16,7 +16,7 @@ import control
 import numpy as np
 
 from . import analysis
-from ._params import Model
+from ._params import Model, check_value
 from .derivation import (
     Laws,
     coefficient_function,
@@ -93,6 +93,33 @@ class LumpedModel(Model):
                                         self._check_output(output))(self.values())
         return math.inf if den[-1] == 0 else float(num[-1] / den[-1])
 
+    def step_response(self, timepts=None, output: str | None = None) -> control.TimeResponseData:
+        """Response of ``output`` to a unit step of the input, from rest (python-control)."""
+        return control.step_response(self.tf(output), timepts)
+
+    def initial_response(self, timepts, **initial: float) -> control.TimeResponseData:
+        """Free response from initial state values given by name, e.g. ``x=0.1, v=0``.
+
+        States not named start at 0; the outputs are the states.
+        """
+        states = self.laws().states
+        unknown = set(initial) - set(states)
+        if unknown:
+            raise ValueError(f"initial values are for the states {', '.join(states)}; "
+                             f"got {', '.join(sorted(unknown))}")
+        x0 = [check_value(name, initial.get(name, 0.0), self.laws().signal(name).unit, "real")
+              for name in states]
+        return control.initial_response(self.ss(states), timepts, x0)
+
+    def forced_response(self, timepts, inputs, outputs=None, **initial: float
+                        ) -> control.TimeResponseData:
+        """Response to an input signal sampled at ``timepts`` [s], from the named initial state."""
+        states = self.laws().states
+        x0 = [initial.get(name, 0.0) for name in states]
+        if set(initial) - set(states):
+            raise ValueError(f"initial values are for the states {', '.join(states)}")
+        return control.forced_response(self.ss(outputs), timepts, inputs, x0)
+
     def poles(self) -> np.ndarray:
         """Poles [rad/s] of the default transfer function, sorted by real part, then imaginary."""
         roots = np.roots(self._denominator())
@@ -137,14 +164,24 @@ class SecondOrder:
 
     @property
     def zeta(self) -> float:
-        """Damping ratio [-]."""
+        """Damping ratio [-]; inf with damping but no restoring element, nan with neither."""
         _, a1, a0 = self._denominator()
+        if a0 == 0:
+            return math.inf if a1 > 0 else math.nan
         return float(a1 / (2 * math.sqrt(a0)))
 
     @property
     def damping(self) -> str:
-        """'undamped', 'underdamped', 'critically damped' or 'overdamped'."""
-        return analysis.classify_damping(self.zeta)
+        """'undamped', 'underdamped', 'critically damped' or 'overdamped'.
+
+        Damping with no restoring element (a mass-damper, k = 0) does not
+        oscillate: its poles are 0 and -b/m, and it counts as overdamped.
+        """
+        zeta = self.zeta
+        if math.isnan(zeta):
+            raise ValueError(f"{type(self).__name__} has neither damping nor a restoring element "
+                             "(a free inertia, a double integrator): no damping ratio")
+        return analysis.classify_damping(zeta)
 
     @property
     def wd(self) -> float:
@@ -160,4 +197,7 @@ class SecondOrder:
 
     def step_metrics(self) -> analysis.StepMetrics:
         """Exact step metrics of the default output (conventions in :mod:`ctrlmodels.analysis`)."""
+        if self._denominator()[2] == 0:
+            raise ValueError(f"{type(self).__name__} has no restoring element, so its step "
+                             "response has no final value and no step metrics")
         return analysis.second_order_metrics(self.wn, self.zeta)
