@@ -23,7 +23,8 @@ from __future__ import annotations
 import contextlib
 import io
 import math
-import time
+import sys
+from pathlib import Path
 
 import control
 import ipywidgets as widgets
@@ -37,6 +38,9 @@ import numpy as np  # noqa: E402
 from ctrlmodels import SeriesRLC  # noqa: E402
 from ctrlmodels.microsims import RLCExplorer  # noqa: E402
 from ctrlmodels.microsims.rlc_explorer import RANGES  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).parent))
+from _common import report, time_interleaved  # noqa: E402
 
 MOVES = 200
 
@@ -57,18 +61,6 @@ def slider_walk(moves: int, seed: int = 1) -> list[dict]:
         position[name] += step
         walk.append({k: 10.0**v for k, v in position.items()})
     return walk
-
-
-def time_interleaved(actions, walk) -> list[np.ndarray]:
-    """Milliseconds per move of each action, taking turns move by move so that
-    a change in the machine's load hits all of them alike."""
-    times = [[] for _ in actions]
-    for values in walk:
-        for action, record in zip(actions, times, strict=True):
-            start = time.perf_counter()
-            action(values)
-            record.append(time.perf_counter() - start)
-    return [np.array(t) * 1e3 for t in times]
 
 
 def naive_plot(R: float, L: float, C: float) -> None:
@@ -116,17 +108,12 @@ def main() -> None:
         explorer_move(values)
         headless_move(values)
         baseline_move(values)
-    redraw, ours, base = time_interleaved([headless_move, explorer_move, baseline_move], walk)
+    times = time_interleaved({"explorer: compute + redraw": headless_move,
+                              "explorer: + PNG frame for the browser": explorer_move,
+                              "baseline: interact + inline, new figure": baseline_move}, walk)
     axis_changes = sum(a != b for a, b in zip(spans, spans[1:], strict=False))
-    print(f"RLC explorer, {len(walk)} slider moves "
-          f"({axis_changes} of them rescaled the time axis: full redraw)")
-    for label, t in (("explorer: compute + redraw", redraw),
-                     ("explorer: + PNG frame for the browser", ours),
-                     ("baseline: interact + inline, new figure", base)):
-        print(f"  {label:40s} median {np.median(t):7.2f} ms   p90 {np.percentile(t, 90):7.2f} ms")
-    for label, t in (("compute + redraw", redraw), ("with the browser frame", ours)):
-        print(f"  ratio of medians, baseline / explorer {label}: "
-              f"{np.median(base) / np.median(t):.1f}x")
+    report(f"RLC explorer, {len(walk)} slider moves ({axis_changes} of them rescaled the "
+           "time axis: full redraw)", times, "baseline: interact + inline, new figure")
 
 
 if __name__ == "__main__":

@@ -13,6 +13,7 @@ import base64
 import io
 import math
 import struct
+import warnings
 import zlib
 
 import ipywidgets as widgets
@@ -86,7 +87,10 @@ def new_figure(figsize, use_ipympl: bool | None = None) -> Figure:
         use_ipympl = _IpymplCanvas is not None
     if use_ipympl:
         canvas = FastCanvas(fig)
-        _IpymplManager(canvas, 0)
+        with warnings.catch_warnings():     # ipympl 0.10's toolbar trips a traitlets notice
+            warnings.filterwarnings("ignore", "Passing unrecognized arguments",
+                                    DeprecationWarning)
+            _IpymplManager(canvas, 0)
         canvas.toolbar_visible = False
         canvas.header_visible = False
         canvas.footer_visible = False

@@ -1,0 +1,122 @@
+"""Mass-Spring-Damper Simulator: one slider move and one animation frame, each
+against the naive baseline, measured in the same run.
+
+* simulator, compute + redraw: ``MSDSimulator.update`` (or ``show_frame``) on
+  its ipympl canvas with no front end listening.
+* simulator, + frame for the browser: the same with a front end assumed
+  connected, so each step also encodes the PNG diff ipympl sends.
+* baseline: ``ipywidgets.interactive`` over m, b, k and the frame number,
+  calling a function that computes ``control.step_response``, builds a new
+  figure with the drawing and both plots, and renders it as the inline
+  backend does (``print_figure`` to PNG, ``bbox_inches="tight"``).
+
+Prints medians and 90th percentiles [ms] and the ratios of medians.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import sys
+from pathlib import Path
+
+import control
+import ipywidgets as widgets
+import matplotlib
+
+matplotlib.use("agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from IPython.core.pylabtools import print_figure  # noqa: E402
+
+from ctrlmodels import MassSpringDamper  # noqa: E402
+from ctrlmodels.microsims import MSDSimulator  # noqa: E402
+from ctrlmodels.microsims.msd_simulator import FRAMES, RANGES, STEP_FORCE  # noqa: E402
+from ctrlmodels.microsims.msd_simulator import MassSpringDrawing  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).parent))
+from _common import report, time_interleaved  # noqa: E402
+
+MOVES = 150
+
+
+def slider_walk(moves: int, seed: int = 2) -> list[dict]:
+    """Values visited by dragging m, b or k in 1 % steps of its range."""
+    rng = np.random.default_rng(seed)
+    values = {"m": 2.0, "b": 4.0, "k": 50.0}
+    walk, name, direction = [], "k", 1
+    for _ in range(moves):
+        if rng.random() < 0.05:
+            name, direction = str(rng.choice(["m", "b", "k"])), int(rng.choice([-1, 1]))
+        low, high = RANGES[name]
+        step = direction * (high - low) / 100
+        if not low <= values[name] + step <= high:
+            direction, step = -direction, -step
+        values[name] = round(values[name] + step, 9)
+        walk.append(dict(values))
+    return walk
+
+
+def naive_plot(m: float, b: float, k: float, frame: int) -> None:
+    response = control.step_response(STEP_FORCE * MassSpringDamper(m=m, b=b, k=k).tf())
+    i = round(frame * (len(response.time) - 1) / (FRAMES - 1))
+    fig, (ax_draw, ax_x) = plt.subplots(1, 2, figsize=(7.6, 3.4))
+    drawing = MassSpringDrawing(ax_draw)
+    drawing.place(1.6 * response.outputs[i] / np.abs(response.outputs).max(), STEP_FORCE)
+    ax_x.plot(response.time, response.outputs)
+    ax_x.axvline(response.time[i], color="k")
+    ax_x.set_xlabel("time [s]")
+    print_figure(fig, "png", bbox_inches="tight")      # what the inline backend does
+    plt.close(fig)
+
+
+def baseline_widget():
+    controls = {"m": widgets.FloatSlider(value=2.0, min=0.5, max=10),
+                "b": widgets.FloatSlider(value=4.0, min=0, max=20),
+                "k": widgets.FloatSlider(value=50.0, min=10, max=200),
+                "frame": widgets.IntSlider(value=0, min=0, max=FRAMES - 1)}
+    with contextlib.redirect_stdout(io.StringIO()):
+        box = widgets.interactive(naive_plot, **controls)
+
+    def move(values):
+        with contextlib.redirect_stdout(io.StringIO()):   # Output widget escapes, outside a kernel
+            for slider, name in zip(box.kwargs_widgets, controls, strict=True):
+                slider.value = values[name]
+    return move
+
+
+def main() -> None:
+    walk = slider_walk(MOVES)
+    frames = [dict(walk[-1], frame=(3 * n) % FRAMES) for n in range(1, MOVES + 1)]
+    live, headless = MSDSimulator(), MSDSimulator()
+    live.fig.canvas.syncing_data_url = False            # as with a browser connected
+    headless.fig.canvas.manager.web_sockets = []        # nobody to send frames to
+    baseline = baseline_widget()
+    for sim in (live, headless):
+        sim.show_frame(60)
+
+    def update(sim):
+        return lambda values: sim.update(**{n: values[n] for n in ("m", "b", "k")})
+
+    def frame(sim):
+        return lambda values: sim.show_frame(values["frame"])
+
+    for values in walk[:3]:                              # warm up
+        update(live)(values), update(headless)(values), baseline(dict(values, frame=60))
+    moves = time_interleaved({"simulator: compute + redraw": update(headless),
+                              "simulator: + PNG frame for the browser": update(live),
+                              "baseline: interact + inline, new figure":
+                                  lambda v: baseline(dict(v, frame=60))}, walk)
+    report(f"Mass-Spring-Damper Simulator, {len(walk)} slider moves", moves,
+           "baseline: interact + inline, new figure")
+    for sim in (live, headless):
+        update(sim)(walk[-1])
+    played = time_interleaved({"simulator: compute + redraw": frame(headless),
+                               "simulator: + PNG frame for the browser": frame(live),
+                               "baseline: interact + inline, new figure": baseline}, frames)
+    report(f"Mass-Spring-Damper Simulator, {len(frames)} animation frames", played,
+           "baseline: interact + inline, new figure")
+
+
+if __name__ == "__main__":
+    main()
