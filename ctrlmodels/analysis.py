@@ -36,6 +36,23 @@ def classify_damping(zeta: float, tolerance: float = ZETA_TOLERANCE) -> str:
     return "underdamped" if zeta < 1 else "overdamped"
 
 
+def second_order_poles(wn: float, zeta: float) -> np.ndarray:
+    """Roots of s² + 2 zeta wn s + wn² [rad/s], slowest first, computed without cancellation.
+
+    A critically damped system gets an exact double pole at -wn; an undamped
+    one gets poles with real part +0.0 (never -0.0).
+    """
+    regime = classify_damping(zeta)
+    sigma = zeta * wn
+    if regime == "critically damped":
+        return np.array([-wn, -wn], dtype=complex)
+    if zeta < 1:
+        wd = wn * math.sqrt(1 - zeta**2)
+        return np.array([complex(-sigma + 0.0, -wd), complex(-sigma + 0.0, wd)])
+    fast = -sigma - wn * math.sqrt(zeta**2 - 1)
+    return np.array([wn**2 / fast, fast], dtype=complex)
+
+
 def second_order_step(wn: float, zeta: float, timepts) -> np.ndarray:
     """Unit-step response of wn²/(s² + 2 zeta wn s + wn²) at ``timepts`` [s].
 

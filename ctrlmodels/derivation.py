@@ -187,6 +187,9 @@ class Derivation:
     steps: tuple[Step, ...]
     result: sympy.Expr
 
+    def __repr__(self) -> str:
+        return f"<Derivation: {self.title}, {len(self.steps)} steps, G(s) = {self.result}>"
+
     def _repr_markdown_(self) -> str:
         parts = [f"**{self.title}**"]
         for number, step in enumerate(self.steps, start=1):
@@ -226,8 +229,8 @@ def derive_from_laws(title: str, laws: Laws, input: str, output: str) -> Derivat
         Step("Element laws", laws.element_laws),
         Step(laws.conservation_name, laws.conservation_laws),
         Step("Laplace transform with zero initial conditions", transformed, note),
-        Step(f"Solve for the transfer function from ${sympy.latex(laplace_signal(input))}$ "
-             f"to ${sympy.latex(laplace_signal(output))}$",
+        Step(f"Solve for the transfer function from {laplace_name(input)}(s) "
+             f"to {laplace_name(output)}(s)",
              ((sympy.Function("G")(s), ratio, result),)),
     )
     return Derivation(title, steps, result)

@@ -242,10 +242,23 @@ class SeriesRLC(SecondOrder, LumpedModel):
 
 @dataclasses.dataclass(frozen=True)
 class InvertingStage:
-    """Ideal inverting op-amp stage: input impedance ``Z_in``, feedback impedance ``Z_f``.
+    """Ideal inverting op-amp stage.
 
     With the golden rules (no input current, virtual ground at the inverting
     input) its transfer function is V_out(s)/V_in(s) = -Z_f(s)/Z_in(s).
+
+    Parameters
+    ----------
+    Z_in : Impedance
+        Input impedance, from the source to the inverting input [Ω].
+    Z_f : Impedance
+        Feedback impedance, from the output to the inverting input [Ω].
+
+    Examples
+    --------
+    >>> stage = InvertingStage(Impedance.resistor(10e3), Impedance.capacitor(1e-6))
+    >>> stage.tf().num[0][0], stage.tf().den[0][0]
+    (array([-100.]), array([1., 0.]))
     """
 
     Z_in: Impedance
@@ -423,6 +436,12 @@ class FilteredDifferentiator(_OpAmpCircuit):
         Input capacitance [F], > 0.
     R_s : float
         Series input resistance [Ω], > 0.
+
+    Examples
+    --------
+    >>> d = FilteredDifferentiator(R=10e3, C=1e-6, R_s=100.0)
+    >>> round(d.Kd, 9), round(d.tau_f, 9)
+    (0.01, 0.0001)
     """
 
     R: float = param("ohm")

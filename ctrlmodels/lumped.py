@@ -195,6 +195,15 @@ class SecondOrder:
         """Period of the damped oscillation 2π/wd [s]; inf when it does not oscillate."""
         return 2 * math.pi / self.wd if self.wd > 0 else math.inf
 
+    def poles(self) -> np.ndarray:
+        """The two poles [rad/s], from wn and zeta so a double pole stays double.
+
+        Slowest first; a complex pair with the negative imaginary part first.
+        """
+        if self._denominator()[2] == 0:             # no restoring element: 0 and -a1
+            return np.array([0.0, -self._denominator()[1]], dtype=complex)
+        return analysis.second_order_poles(self.wn, self.zeta)
+
     def step_metrics(self) -> analysis.StepMetrics:
         """Exact step metrics of the default output (conventions in :mod:`ctrlmodels.analysis`)."""
         if self._denominator()[2] == 0:

@@ -226,7 +226,7 @@ class RLCExplorer:
         else:
             self.peak_marker.set_data([], [])
         if math.isfinite(m.settling_time) and m.settling_time <= r.span:
-            self.settling_line.set_data([m.settling_time / scale] * 2, [-0.05, Y_TOP])
+            self.settling_line.set_data([m.settling_time / scale] * 2, [-0.05, 2.05])
         else:
             self.settling_line.set_data([], [])
 
