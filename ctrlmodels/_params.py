@@ -45,6 +45,10 @@ def check_value(name: str, value, unit: str, rule: str = "positive") -> float:
     infinities are refused, as is any value breaking ``rule``.
     """
     if _is_quantity(value):
+        if "rad" in unit and "hertz" in str(value.units):
+            raise ValueError(
+                f"{name} is in [{unit}], got {value!s}: pint would read 1 Hz as 1 rad/s; "
+                "convert with ω = 2π·f and give rad/s")
         try:
             magnitude = value.to(unit).magnitude
         except Exception as exc:  # pint.DimensionalityError or an undefined unit
