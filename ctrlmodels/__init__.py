@@ -8,6 +8,8 @@ from .analysis import DAMPING_CLASSES, StepMetrics, classify_damping
 from .electrical import (ActiveLowPass, Differentiator, FilteredDifferentiator, Impedance,
                          Integrator, InvertingAmplifier, InvertingStage, OpAmpPID, RCCircuit,
                          RLCircuit, SeriesRLC)
+from .electromechanical import (FAIR_INDUCTANCE_RATIO, DCMotor, FieldControlledMotor,
+                                InductanceEffect, MotorDrivenMass, SimplifiedDCMotor)
 from .mechanical import (LEVER_CLASSES, GearPair, GearTrain, Lever, MassSpringDamper, Pendulum,
                          RotationalSystem)
 
@@ -17,5 +19,7 @@ __all__ = [
     "InvertingAmplifier", "InvertingStage", "OpAmpPID", "RCCircuit", "RLCircuit", "SeriesRLC",
     "LEVER_CLASSES", "GearPair", "GearTrain", "Lever", "MassSpringDamper", "Pendulum",
     "RotationalSystem",
+    "FAIR_INDUCTANCE_RATIO", "DCMotor", "FieldControlledMotor", "InductanceEffect",
+    "MotorDrivenMass", "SimplifiedDCMotor",
 ]
 __version__ = "0.1.0"

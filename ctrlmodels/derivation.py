@@ -119,13 +119,35 @@ def transfer_function(laws: Laws, input: str, output: str):
     return solve_ratio(equations, unknowns, laplace_signal(output), laplace_signal(input))
 
 
+def _rates_of_states_only(laws: Laws) -> list:
+    """The laws with every derivative of a non-state signal y rewritten through the
+    law ``y = f(states)`` that defines it (rigid couplings such as v = r·ω/N)."""
+    states = {time_signal(x) for x in laws.states}
+    definitions = {eq.lhs: eq.rhs for eq in laws.equations
+                   if eq.lhs.func.__class__ is sympy.core.function.UndefinedFunction
+                   and eq.lhs not in states and not eq.rhs.has(sympy.Derivative)}
+    equations = list(laws.equations)
+    for _ in range(3):
+        equations = [eq.replace(
+            lambda e: isinstance(e, sympy.Derivative) and e.expr not in states
+            and e.expr in definitions,
+            lambda d: definitions[d.expr].diff(t, d.derivative_count)) for eq in equations]
+    return equations
+
+
 @functools.cache
 def state_space(laws: Laws, outputs: tuple[str, ...]):
     """Matrices (A, B, C, D) of the laws, states and inputs in the laws' order."""
     plain = {time_signal(sig.name): sympy.Symbol(sig.name) for sig in laws.signals}
     rates = {time_signal(x): sympy.Symbol(f"d{x}") for x in laws.states}
-    equations = [eq.replace(lambda e: isinstance(e, sympy.Derivative),
-                            lambda d: rates[d.expr]).subs(plain) for eq in laws.equations]
+    def rate(d):
+        if d.derivative_count != 1 or d.expr not in rates:
+            raise ArithmeticError(f"cannot write {d} with first derivatives of the states "
+                                  f"{', '.join(laws.states)}")
+        return rates[d.expr]
+
+    equations = [eq.replace(lambda e: isinstance(e, sympy.Derivative), rate).subs(plain)
+                 for eq in _rates_of_states_only(laws)]
     algebraic = [sympy.Symbol(sig.name) for sig in laws.signals
                  if sig.name not in laws.states + laws.inputs]
     solution = sympy.solve(equations, list(rates.values()) + algebraic, dict=True)

@@ -50,18 +50,28 @@ class LumpedModel(Model):
             raise ValueError(f"output must be one of {', '.join(self.outputs())}, got {output!r}")
         return output
 
-    def tf(self, output: str | None = None) -> control.TransferFunction:
-        """Transfer function from the input to ``output`` (default output if None).
+    def _check_input(self, input: str | None) -> str:
+        inputs = self.laws().inputs
+        input = self.default_input if input is None else input
+        if input not in inputs:
+            raise ValueError(f"input must be one of {', '.join(inputs)}, got {input!r}")
+        return input
+
+    def tf(self, output: str | None = None, input: str | None = None
+           ) -> control.TransferFunction:
+        """Transfer function from ``input`` to ``output`` (the defaults if None).
+
+        Other inputs are held at zero.
 
         Returns
         -------
         control.TransferFunction
             Monic denominator; ``inputs`` and ``outputs`` carry the signal names.
         """
-        output = self._check_output(output)
-        num, den = coefficient_function(type(self), self.default_input, output)(self.values())
-        return control.tf(num, den, inputs=self.default_input, outputs=output,
-                          name=f"{type(self).__name__}: {output}/{self.default_input}")
+        output, input = self._check_output(output), self._check_input(input)
+        num, den = coefficient_function(type(self), input, output)(self.values())
+        return control.tf(num, den, inputs=input, outputs=output,
+                          name=f"{type(self).__name__}: {output}/{input}")
 
     def ss(self, outputs: str | tuple[str, ...] | list[str] | None = None) -> control.StateSpace:
         """State-space model with the laws' states, all inputs and the given outputs."""
@@ -73,24 +83,30 @@ class LumpedModel(Model):
         return control.ss(A, B, C, D, inputs=list(laws.inputs), outputs=list(outputs),
                           states=list(laws.states), name=type(self).__name__)
 
-    def tf_symbolic(self, output: str | None = None):
+    def tf_symbolic(self, output: str | None = None, input: str | None = None):
         """The transfer function as a sympy expression in ``s`` and the parameter symbols."""
-        return transfer_function(self.laws(), self.default_input, self._check_output(output))
+        return transfer_function(self.laws(), self._check_input(input),
+                                 self._check_output(output))
 
-    def derive(self, output: str | None = None):
+    def derive(self, output: str | None = None, input: str | None = None):
         """Step-by-step derivation of the transfer function from the laws."""
-        output = self._check_output(output)
+        output, input = self._check_output(output), self._check_input(input)
         return derive_from_laws(f"{self.title}: deriving the transfer function", self.laws(),
-                                self.default_input, output)
+                                input, output)
 
     def _denominator(self) -> np.ndarray:
         return coefficient_function(type(self), self.default_input, self.default_output)(
             self.values())[1]
 
-    def dc_gain(self, output: str | None = None) -> float:
+    def dc_gain(self, output: str | None = None, input: str | None = None) -> float:
         """Steady-state output per unit constant input (inf for an integrating output)."""
-        num, den = coefficient_function(type(self), self.default_input,
+        num, den = coefficient_function(type(self), self._check_input(input),
                                         self._check_output(output))(self.values())
+        if not np.any(num):
+            return 0.0
+        # a parameter at 0 can leave a factor s in both (v/f of a mass-damper): cancel it
+        while num[-1] == 0 and den[-1] == 0:
+            num, den = num[:-1], den[:-1]
         return math.inf if den[-1] == 0 else float(num[-1] / den[-1])
 
     def step_response(self, timepts=None, output: str | None = None) -> control.TimeResponseData:
