@@ -32,6 +32,10 @@ from .lumped import LumpedModel, SecondOrder
 class MassSpringDamper(SecondOrder, LumpedModel):
     """A mass on a spring and a damper to a fixed wall, pushed by a force.
 
+    The default output is the position ``x`` [m] (from equilibrium); the
+    velocity ``v`` and the spring and damper forces ``f_k``, ``f_b`` are
+    available: ``tf("v")``.
+
     Parameters
     ----------
     m : float
@@ -40,10 +44,6 @@ class MassSpringDamper(SecondOrder, LumpedModel):
         Viscous damping coefficient [N·s/m], >= 0 (0: undamped).
     k : float
         Spring stiffness [N/m], >= 0 (0: a mass-damper with no restoring force).
-
-    The default output is the position ``x`` [m] (from equilibrium); the
-    velocity ``v`` and the spring and damper forces ``f_k``, ``f_b`` are
-    available: ``tf("v")``.
 
     Examples
     --------
@@ -90,6 +90,10 @@ class MassSpringDamper(SecondOrder, LumpedModel):
 class RotationalSystem(SecondOrder, LumpedModel):
     """An inertia on a torsional spring and a rotational damper, driven by a torque.
 
+    The default output is the angle ``theta`` [rad]; the angular velocity
+    ``omega`` and the spring and damper torques ``tau_K``, ``tau_B`` are
+    available.
+
     Parameters
     ----------
     J : float
@@ -98,10 +102,6 @@ class RotationalSystem(SecondOrder, LumpedModel):
         Rotational viscous damping [N·m·s/rad], >= 0.
     K : float
         Torsional stiffness [N·m/rad], >= 0.
-
-    The default output is the angle ``theta`` [rad]; the angular velocity
-    ``omega`` and the spring and damper torques ``tau_K``, ``tau_B`` are
-    available.
 
     Examples
     --------
@@ -362,12 +362,14 @@ class GearTrain:
         stiffness K_load [N·m/rad] on the output shaft; the motor's own J_motor
         and B_motor on the input shaft.
         """
-        load = RotationalSystem(J=J_load, B=B_load, K=K_load)
+        J_load = check_value("J_load", J_load, "kg*m**2")
+        B_load = check_value("B_load", B_load, "N*m*s/rad", "nonnegative")
+        K_load = check_value("K_load", K_load, "N*m/rad", "nonnegative")
         J_motor = check_value("J_motor", J_motor, "kg*m**2", "nonnegative")
         B_motor = check_value("B_motor", B_motor, "N*m*s/rad", "nonnegative")
-        return RotationalSystem(J=J_motor + self.reflect_to_input(load.J),
-                                B=B_motor + self.reflect_to_input(load.B),
-                                K=self.reflect_to_input(load.K))
+        return RotationalSystem(J=J_motor + self.reflect_to_input(J_load),
+                                B=B_motor + self.reflect_to_input(B_load),
+                                K=self.reflect_to_input(K_load))
 
 
 LEVER_CLASSES = {
@@ -381,15 +383,15 @@ LEVER_CLASSES = {
 class Lever(Model):
     """An ideal rigid lever.
 
+    ``kind`` is "first", "second" or "third" (see :data:`LEVER_CLASSES`);
+    a second-class lever needs b < a, a third-class one a < b.
+
     Parameters
     ----------
     a : float
         Effort (input) arm, fulcrum to where the effort acts [m], > 0.
     b : float
         Load (output) arm, fulcrum to where the load acts [m], > 0.
-
-    ``kind`` is "first", "second" or "third" (see :data:`LEVER_CLASSES`);
-    a second-class lever needs b < a, a third-class one a < b.
 
     Examples
     --------

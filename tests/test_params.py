@@ -1,12 +1,16 @@
-"""Parameter checking of every model in ctrlmodels.electrical.
+"""Parameter checking of every model in ctrlmodels.electrical and ctrlmodels.mechanical.
 
 The tables are built from ``cls.parameters()`` so that a new field gets the
 whole battery of bad inputs without anyone remembering to add it.  What the
 right unit and rule *are* is written out here, independently of the code:
-a field named ``R...`` is a resistance in ohm, ``C...`` a capacitance in
-farad, ``L...`` an inductance in henry; every component value must be > 0,
-except the resistance of the series RLC circuit, where R = 0 is the
-chapter's undamped case.
+a circuit field named ``R...`` is a resistance in ohm, ``C...`` a capacitance
+in farad, ``L...`` an inductance in henry; the mechanical symbols repeat
+letters with other meanings (``L`` is the pendulum's length, ``b`` a damping
+or a lever arm), so their units are listed model by model from the chapter's
+tables.  Every value must be > 0, except the resistance of the series RLC
+circuit (R = 0: undamped), the damping and stiffness of the mass-spring-damper
+and of the rotational system (b = 0: undamped, k = 0: no restoring force) and
+the pendulum's pivot damping.
 """
 
 from __future__ import annotations
@@ -21,29 +25,81 @@ import numpy as np
 import pint
 import pytest
 
-from ctrlmodels import electrical
+from ctrlmodels import electrical, mechanical
 from ctrlmodels._params import Model
 from ctrlmodels.electrical import Impedance, OpAmpPID, SeriesRLC
+from ctrlmodels.mechanical import GearTrain, MassSpringDamper, Pendulum, RotationalSystem
 
 ureg = pint.UnitRegistry()
 
-MODEL_CLASSES = [cls for _, cls in inspect.getmembers(electrical, inspect.isclass)
-                 if issubclass(cls, Model) and cls.__module__ == electrical.__name__
+MODULES = [electrical, mechanical]
+MODEL_CLASSES = [cls for module in MODULES
+                 for _, cls in inspect.getmembers(module, inspect.isclass)
+                 if issubclass(cls, Model) and cls.__module__ == module.__name__
                  and not cls.__name__.startswith("_")]
 
 # the SI unit of a component value, by the letter of its symbol (chapter's table)
 UNIT_BY_LETTER = {"R": "ohm", "C": "farad", "L": "henry"}
-# a quantity in a non-SI spelling of the right unit and its value in SI units
-QUANTITY_BY_LETTER = {
-    "R": (10 * ureg.kohm, 1e4),
-    "C": (0.1 * ureg.uF, 1e-7),
-    "L": (2.5 * ureg.mH, 2.5e-3),
+# the chapter's mechanical tables: translational, rotational, pendulum, gears, lever
+MECHANICAL_UNITS = {
+    ("MassSpringDamper", "m"): "kg",
+    ("MassSpringDamper", "b"): "N*s/m",
+    ("MassSpringDamper", "k"): "N/m",
+    ("RotationalSystem", "J"): "kg*m**2",
+    ("RotationalSystem", "B"): "N*m*s/rad",
+    ("RotationalSystem", "K"): "N*m/rad",
+    ("Pendulum", "m"): "kg",
+    ("Pendulum", "L"): "m",
+    ("Pendulum", "B"): "N*m*s/rad",
+    ("Pendulum", "g"): "m/s**2",
+    ("GearPair", "N1"): "dimensionless",
+    ("GearPair", "N2"): "dimensionless",
+    ("Lever", "a"): "m",
+    ("Lever", "b"): "m",
 }
-NONNEGATIVE = {("SeriesRLC", "R")}      # R = 0 gives the undamped RLC circuit
+# a quantity in a non-SI spelling of the right unit and its value in SI units
+QUANTITY_BY_UNIT = {
+    "ohm": (10 * ureg.kohm, 1e4),
+    "farad": (0.1 * ureg.uF, 1e-7),
+    "henry": (2.5 * ureg.mH, 2.5e-3),
+    "kg": (500 * ureg.g, 0.5),
+    "N*s/m": (2 * ureg("N*s/mm"), 2e3),
+    "N/m": (3 * ureg("N/mm"), 3e3),
+    "kg*m**2": (5 * ureg("g*cm**2"), 5e-7),
+    "N*m*s/rad": (2 * ureg("mN*m*s/rad"), 2e-3),
+    "N*m/rad": (4 * ureg("N*cm/rad"), 4e-2),
+    "m": (25 * ureg.cm, 0.25),
+    "m/s**2": (981 * ureg("cm/s**2"), 9.81),
+    "dimensionless": (50 * ureg.percent, 0.5),
+}
+NONNEGATIVE = {
+    ("SeriesRLC", "R"),                 # R = 0 gives the undamped RLC circuit
+    ("MassSpringDamper", "b"),          # b = 0: undamped
+    ("MassSpringDamper", "k"),          # k = 0: a mass-damper, no restoring force
+    ("RotationalSystem", "B"),
+    ("RotationalSystem", "K"),
+    ("Pendulum", "B"),                  # the chapter's exact equation has no damping
+}
+# parameters that may be left out, and their values then: no pivot damping, standard gravity
+DEFAULTS = {("Pendulum", "B"): 0.0, ("Pendulum", "g"): 9.81}
 
 
-def expected_unit(name: str) -> str:
+def expected_unit(cls, name: str) -> str:
+    if (cls.__name__, name) in MECHANICAL_UNITS:
+        return MECHANICAL_UNITS[(cls.__name__, name)]
     return UNIT_BY_LETTER[name[0]]
+
+
+def unit_pattern(cls, name: str) -> str:
+    return re.escape(expected_unit(cls, name))
+
+
+def quantity(cls, name: str):
+    return QUANTITY_BY_UNIT[expected_unit(cls, name)]
+
+
+def wrong_dimension(cls, name: str):
+    return 1.0 * (ureg.second if expected_unit(cls, name) == "m" else ureg.meter)
 
 
 def expected_rule(cls, name: str) -> str:
@@ -56,6 +112,7 @@ def valid_kwargs(cls) -> dict[str, float]:
 
 FIELDS = [pytest.param(cls, name, id=f"{cls.__name__}.{name}")
           for cls in MODEL_CLASSES for name in cls.parameters()]
+REQUIRED_FIELDS = [p for p in FIELDS if (p.values[0].__name__, p.values[1]) not in DEFAULTS]
 
 
 def with_values(values):
@@ -73,12 +130,19 @@ def build(cls, name, value):
 def test_every_public_model_of_the_chapter_is_checked():
     names = {cls.__name__ for cls in MODEL_CLASSES}
     assert names == {"RCCircuit", "RLCircuit", "SeriesRLC", "InvertingAmplifier", "Integrator",
-                     "Differentiator", "FilteredDifferentiator", "ActiveLowPass", "OpAmpPID"}
+                     "Differentiator", "FilteredDifferentiator", "ActiveLowPass", "OpAmpPID",
+                     "MassSpringDamper", "RotationalSystem", "Pendulum", "GearPair", "Lever"}
+
+
+def test_every_mechanical_field_has_an_expected_unit():
+    mechanical_fields = {(cls.__name__, name) for cls in MODEL_CLASSES
+                         if cls.__module__ == mechanical.__name__ for name in cls.parameters()}
+    assert mechanical_fields == set(MECHANICAL_UNITS)
 
 
 @pytest.mark.parametrize(("cls", "name"), FIELDS)
 def test_declared_unit_is_the_si_unit_of_the_symbol(cls, name):
-    assert cls.parameters()[name]["unit"] == expected_unit(name)
+    assert cls.parameters()[name]["unit"] == expected_unit(cls, name)
 
 
 @pytest.mark.parametrize(("cls", "name"), FIELDS)
@@ -93,7 +157,7 @@ def test_declared_rule(cls, name):
 @pytest.mark.parametrize(("cls", "name", "value"), with_values([-2.0, -1e-30, -5]))
 def test_negative_value_is_refused(cls, name, value):
     message = (rf"{name} must be {re.escape(expected_rule(cls, name))} "
-               rf"\[{expected_unit(name)}\], got {re.escape(repr(float(value)))}")
+               rf"\[{unit_pattern(cls, name)}\], got {re.escape(repr(float(value)))}")
     with pytest.raises(ValueError, match=message):
         build(cls, name, value)
 
@@ -103,14 +167,14 @@ def test_zero_is_refused_unless_nonnegative(cls, name):
     if (cls.__name__, name) in NONNEGATIVE:
         assert getattr(build(cls, name, 0), name) == 0.0
     else:
-        with pytest.raises(ValueError, match=rf"{name} must be > 0 \[{expected_unit(name)}\], "
+        with pytest.raises(ValueError, match=rf"{name} must be > 0 \[{unit_pattern(cls, name)}\], "
                                              r"got 0\.0"):
             build(cls, name, 0)
 
 
 @pytest.mark.parametrize(("cls", "name", "value"), with_values([math.nan, math.inf, -math.inf]))
 def test_non_finite_value_is_refused(cls, name, value):
-    message = rf"{name} must be finite \[{expected_unit(name)}\], got {re.escape(repr(value))}"
+    message = rf"{name} must be finite \[{unit_pattern(cls, name)}\], got {re.escape(repr(value))}"
     with pytest.raises(ValueError, match=message):
         build(cls, name, value)
 
@@ -121,7 +185,7 @@ BAD_TYPES = [1 + 0j, 2j, True, False, "1", None, np.array([1.0]), np.array(1.0),
 
 @pytest.mark.parametrize(("cls", "name", "value"), with_values(BAD_TYPES))
 def test_wrong_type_is_refused(cls, name, value):
-    message = (rf"{name} must be a real number in \[{expected_unit(name)}\], "
+    message = (rf"{name} must be a real number in \[{unit_pattern(cls, name)}\], "
                rf"got {re.escape(repr(value))} of type {type(value).__name__}")
     with pytest.raises(TypeError, match=message):
         build(cls, name, value)
@@ -141,29 +205,39 @@ def test_real_numbers_are_stored_as_plain_floats(cls, name, value):
 
 @pytest.mark.parametrize(("cls", "name"), FIELDS)
 def test_pint_quantity_is_converted_to_si(cls, name):
-    quantity, si_value = QUANTITY_BY_LETTER[name[0]]
-    stored = getattr(build(cls, name, quantity), name)
+    value, si_value = quantity(cls, name)
+    stored = getattr(build(cls, name, value), name)
     assert type(stored) is float
     assert stored == pytest.approx(si_value, rel=1e-12, abs=0)
 
 
 @pytest.mark.parametrize(("cls", "name"), FIELDS)
 def test_pint_quantity_of_wrong_dimension_is_refused(cls, name):
-    with pytest.raises(ValueError, match=rf"{name} must be a quantity in {expected_unit(name)}"):
-        build(cls, name, 1.0 * ureg.meter)
+    message = rf"{name} must be a quantity in {unit_pattern(cls, name)}"
+    with pytest.raises(ValueError, match=message):
+        build(cls, name, wrong_dimension(cls, name))
 
 
 @pytest.mark.parametrize(("cls", "name"), FIELDS)
 def test_negative_pint_quantity_is_refused(cls, name):
-    quantity, _ = QUANTITY_BY_LETTER[name[0]]
+    value, _ = quantity(cls, name)
     with pytest.raises(ValueError, match=rf"{name} must be {re.escape(expected_rule(cls, name))}"):
-        build(cls, name, -quantity)
+        build(cls, name, -value)
 
 
 def test_pint_quantity_in_si_spelling_of_a_derived_unit():
     # 1 F = 1 s/ohm, 1 H = 1 ohm*s
     rlc = SeriesRLC(R=0 * ureg.ohm, L=3 * ureg.ohm * ureg.ms, C=2 * ureg.us / ureg.ohm)
     assert (rlc.R, rlc.L, rlc.C) == pytest.approx((0.0, 3e-3, 2e-6), rel=1e-12, abs=0)
+
+
+def test_pint_quantity_in_si_base_spelling_of_mechanical_units():
+    # 1 N·s/m = 1 kg/s, 1 N/m = 1 kg/s², 1 N·m/rad = 1 J/rad
+    msd = MassSpringDamper(m=2 * ureg.kg, b=4 * ureg("kg/s"), k=50 * ureg("kg/s**2"))
+    assert (msd.m, msd.b, msd.k) == pytest.approx((2.0, 4.0, 50.0), rel=1e-12, abs=0)
+    rot = RotationalSystem(J=1 * ureg("kg*m**2"), B=3 * ureg("kg*m**2/s/rad"),
+                           K=2 * ureg("J/rad"))
+    assert (rot.J, rot.B, rot.K) == pytest.approx((1.0, 3.0, 2.0), rel=1e-12, abs=0)
 
 
 # ---------------------------------------------------------------- construction rules
@@ -181,12 +255,30 @@ def test_positional_arguments_are_refused(cls):
         cls(*valid_kwargs(cls).values())
 
 
-@pytest.mark.parametrize(("cls", "name"), FIELDS)
+@pytest.mark.parametrize(("cls", "name"), REQUIRED_FIELDS)
 def test_missing_parameter_is_refused(cls, name):
     kwargs = valid_kwargs(cls)
     del kwargs[name]
     with pytest.raises(TypeError, match=f"'{name}'"):
         cls(**kwargs)
+
+
+@pytest.mark.parametrize(("cls", "name", "default"),
+                         [pytest.param(getattr(mechanical, c), n, v, id=f"{c}.{n}")
+                          for (c, n), v in DEFAULTS.items()])
+def test_missing_parameter_with_a_default_takes_it(cls, name, default):
+    kwargs = valid_kwargs(cls)
+    del kwargs[name]
+    stored = getattr(cls(**kwargs), name)
+    assert type(stored) is float
+    assert stored == default
+
+
+def test_fields_with_defaults_are_the_expected_ones():
+    with_default = {(cls.__name__, f.name) for cls in MODEL_CLASSES
+                    for f in dataclasses.fields(cls)
+                    if f.name in cls.parameters() and f.default is not dataclasses.MISSING}
+    assert with_default == set(DEFAULTS)
 
 
 @pytest.mark.parametrize(("cls", "name"), FIELDS)
@@ -216,8 +308,8 @@ def test_replace_revalidates(cls, name):
 @pytest.mark.parametrize(("cls", "name"), FIELDS)
 def test_replace_converts_quantities_and_leaves_the_original_alone(cls, name):
     model = cls(**valid_kwargs(cls))
-    quantity, si_value = QUANTITY_BY_LETTER[name[0]]
-    variant = dataclasses.replace(model, **{name: quantity})
+    value, si_value = quantity(cls, name)
+    variant = dataclasses.replace(model, **{name: value})
     assert getattr(variant, name) == pytest.approx(si_value, rel=1e-12, abs=0)
     assert getattr(model, name) == 1.0
 
@@ -315,6 +407,84 @@ GAIN_UNITS = {"Kp": "dimensionless", "Ki": "1/s", "Kd": "s", "tau_f": "s", "R": 
 def test_from_gains_refuses_bad_input(name, value, error, message):
     with pytest.raises(error, match=f"{name} " + message.format(unit=re.escape(GAIN_UNITS[name]))):
         OpAmpPID.from_gains(**{**GAINS, name: value})
+
+
+@pytest.mark.parametrize(("kwargs", "error", "message"), [
+    ({"wn": 0.0}, ValueError, r"wn must be > 0 \[rad/s\], got 0\.0"),
+    ({"wn": -5.0}, ValueError, r"wn must be > 0 \[rad/s\], got -5\.0"),
+    ({"wn": math.inf}, ValueError, r"wn must be finite \[rad/s\], got inf"),
+    ({"wn": None}, TypeError, r"wn must be a real number in \[rad/s\], got None"),
+    ({"wn": 1.0 * ureg.meter}, ValueError, r"wn must be a quantity in rad/s"),
+    ({"zeta": -0.2}, ValueError, r"zeta must be >= 0 \[dimensionless\], got -0\.2"),
+    ({"zeta": math.nan}, ValueError, r"zeta must be finite \[dimensionless\], got nan"),
+    ({"zeta": "0.2"}, TypeError, r"zeta must be a real number in \[dimensionless\], got '0\.2'"),
+    ({"m": 0.0}, ValueError, r"m must be > 0 \[kg\], got 0\.0"),
+    ({"m": -2.0}, ValueError, r"m must be > 0 \[kg\], got -2\.0"),
+    ({"m": True}, TypeError, r"m must be a real number in \[kg\], got True"),
+    ({"m": 1.0 * ureg.meter}, ValueError, r"m must be a quantity in kg"),
+])
+def test_mass_spring_damper_from_wn_zeta_refuses_bad_input(kwargs, error, message):
+    with pytest.raises(error, match=message):
+        MassSpringDamper.from_wn_zeta(**{"wn": 5.0, "zeta": 0.2, "m": 2.0, **kwargs})
+
+
+def test_mass_spring_damper_from_wn_zeta_accepts_quantities():
+    msd = MassSpringDamper.from_wn_zeta(wn=5 * ureg("rad/s"), zeta=0.2, m=2000 * ureg.g)
+    # k = wn^2 m = 50, b = 2 zeta wn m = 4: the chapter's self-check system
+    assert (msd.m, msd.b, msd.k) == pytest.approx((2.0, 4.0, 50.0), rel=1e-12, abs=0)
+
+
+@pytest.mark.parametrize(("ratios", "error", "message"), [
+    ((0.0,), ValueError, r"ratio 1 must be > 0 \[dimensionless\], got 0\.0"),
+    ((3.0, -4.0), ValueError, r"ratio 2 must be > 0 \[dimensionless\], got -4\.0"),
+    ((3.0, math.inf), ValueError, r"ratio 2 must be finite \[dimensionless\], got inf"),
+    (("3",), TypeError, r"ratio 1 must be a real number in \[dimensionless\], got '3'"),
+    ((None,), TypeError, r"ratio 1 must be a real number in \[dimensionless\], got None"),
+])
+def test_gear_train_from_ratios_refuses_bad_ratio(ratios, error, message):
+    with pytest.raises(error, match=message):
+        GearTrain.from_ratios(*ratios)
+
+
+@pytest.mark.parametrize(("teeth", "message"), [
+    (((0, 60),), r"N1 must be > 0 \[dimensionless\], got 0\.0"),
+    (((20, 60), (15, -45)), r"N2 must be > 0 \[dimensionless\], got -45\.0"),
+])
+def test_gear_train_from_teeth_refuses_bad_teeth(teeth, message):
+    with pytest.raises(ValueError, match=message):
+        GearTrain.from_teeth(*teeth)
+
+
+@pytest.mark.parametrize(("kwargs", "error", "message"), [
+    ({"J_load": 0.0}, ValueError, r"J_load must be > 0 \[kg\*m\*\*2\], got 0\.0"),
+    ({"J_load": "1"}, TypeError, r"J_load must be a real number in \[kg\*m\*\*2\]"),
+    ({"B_load": -1.0}, ValueError, r"B_load must be >= 0 \[N\*m\*s/rad\], got -1\.0"),
+    ({"K_load": math.nan}, ValueError, r"K_load must be finite \[N\*m/rad\], got nan"),
+    ({"J_motor": -1e-3}, ValueError, r"J_motor must be >= 0 \[kg\*m\*\*2\], got -0\.001"),
+    ({"B_motor": None}, TypeError, r"B_motor must be a real number in \[N\*m\*s/rad\]"),
+])
+def test_gear_train_equivalent_system_refuses_bad_input(kwargs, error, message):
+    with pytest.raises(error, match=message):
+        GearTrain.from_ratios(10.0).equivalent_system(**{"J_load": 1.0, **kwargs})
+
+
+@pytest.mark.parametrize(("method", "kwargs", "error", "message"), [
+    ("period", {"amplitude": 0.0}, ValueError, r"amplitude must be > 0 \[rad\], got 0\.0"),
+    ("period", {"amplitude": -0.1}, ValueError, r"amplitude must be > 0 \[rad\], got -0\.1"),
+    ("period", {"amplitude": math.nan}, ValueError, r"amplitude must be finite \[rad\]"),
+    ("period", {"amplitude": "1"}, TypeError, r"amplitude must be a real number in \[rad\]"),
+    ("simulate", {"theta0": None, "timepts": [0.0, 1.0]}, TypeError,
+     r"theta0 must be a real number in \[rad\], got None"),
+    ("simulate", {"theta0": 0.1, "timepts": [0.0, 1.0], "omega0": math.inf}, ValueError,
+     r"omega0 must be finite \[rad/s\], got inf"),
+    ("linear_validity_limit", {"tolerance": 0.0}, ValueError,
+     r"tolerance must be > 0 \[dimensionless\], got 0\.0"),
+    ("linear_validity_limit", {"tolerance": -0.01}, ValueError,
+     r"tolerance must be > 0 \[dimensionless\], got -0\.01"),
+])
+def test_pendulum_methods_refuse_bad_input(method, kwargs, error, message):
+    with pytest.raises(error, match=message):
+        getattr(Pendulum(m=1.0, L=1.0), method)(**kwargs)
 
 
 def test_from_gains_refuses_gain_of_wrong_dimension():
