@@ -178,3 +178,32 @@ def second_order_impulse(wn: float, zeta: float, timepts) -> np.ndarray:
     slow = wn**2 / fast
     e_slow = np.exp(slow * t)
     return wn**2 / (2 * beta) * -e_slow * np.expm1((fast - slow) * t)
+
+
+def step_of(num, den, timepts) -> np.ndarray:
+    """Unit-step response at ``timepts`` [s] of (num)/(den) with a monic first- or
+    second-order denominator and a proper numerator, in closed form.
+
+    For den = s² + a1 s + a0 and num = n2 s² + n1 s + n0 the response is
+    n2 + (n1 - n2 a1)·g(t)/a0 + (n0 - n2 a0)·y(t)/a0, with y and g the step and
+    impulse responses of a0/den (a0 > 0); first order likewise.
+    """
+    num, den = np.atleast_1d(np.asarray(num, dtype=float)), np.asarray(den, dtype=float)
+    t = np.asarray(timepts, dtype=float)
+    if den[0] != 1 or len(num) > len(den) or len(den) not in (2, 3):
+        raise ValueError("step_of needs a monic first- or second-order denominator "
+                         f"and a proper numerator, got {num} / {den}")
+    num = np.concatenate([np.zeros(len(den) - len(num)), num])
+    if len(den) == 2:
+        a0 = den[1]
+        decay = np.exp(-a0 * t)
+        if a0 == 0:
+            return num[0] + num[1] * t
+        return num[0] * decay + num[1] / a0 * (1 - decay)
+    a1, a0 = den[1], den[2]
+    if a0 <= 0:
+        raise ValueError(f"step_of needs a0 > 0 for a second-order denominator, got {den}")
+    wn, zeta = math.sqrt(a0), a1 / (2 * math.sqrt(a0))
+    y, g = second_order_step(wn, zeta, t), second_order_impulse(wn, zeta, t)
+    n2, n1, n0 = num
+    return n2 + (n1 - n2 * a1) * g / a0 + (n0 - n2 * a0) * y / a0

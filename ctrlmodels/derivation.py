@@ -177,8 +177,12 @@ def coefficient_function(model_class, input: str, output: str):
     num, den = monic_coefficients(transfer_function(model_class.laws(), input, output))
     fn = sympy.lambdify([parameter_symbols(model_class)[n] for n in names],
                         [num, den], modules="numpy")
-    return lambda values: tuple(np.array(c, dtype=float)
-                                for c in fn(*(values[n] for n in names)))
+    def coefficients(values):
+        num, den = (np.array(c, dtype=float) for c in fn(*(values[n] for n in names)))
+        while len(num) > 1 and len(den) > 1 and num[-1] == 0 and den[-1] == 0:
+            num, den = num[:-1], den[:-1]          # a factor s left by a zero parameter
+        return num, den
+    return coefficients
 
 
 @functools.cache

@@ -18,6 +18,7 @@ import control
 import numpy as np
 import sympy
 
+from . import analysis
 from ._params import param
 from .derivation import Laws, Signal, time_signal
 from .derivation import parameter_symbols as _symbols
@@ -152,12 +153,12 @@ class DCMotor(SecondOrder, LumpedModel):
         UserWarning) when tau_e/tau_m exceeds :data:`FAIR_INDUCTANCE_RATIO`.
         """
         full, simple = self, self.simplified()
-        slow = full.poles()[0].real if full.damping in ("overdamped", "critically damped") \
-            else full.poles()[0]
+        slow = full.poles()[0] if full.damping in ("underdamped", "undamped") \
+            else full.poles()[0].real
         span = 10 * max(simple.tau, 1 / abs(np.real(slow)))
         timepts = np.linspace(0, span, 2001)
-        y_full = control.step_response(full.tf(), timepts).outputs
-        y_simple = control.step_response(simple.tf(), timepts).outputs
+        y_full = analysis.step_of(*full.coefficients(), timepts)
+        y_simple = analysis.step_of(*simple.coefficients(), timepts)
         final = full.dc_gain()
         effect = InductanceEffect(
             ratio=self.electrical_time_constant / simple.tau,

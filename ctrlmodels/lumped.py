@@ -73,6 +73,15 @@ class LumpedModel(Model):
         return control.tf(num, den, inputs=input, outputs=output,
                           name=f"{type(self).__name__}: {output}/{input}")
 
+    def coefficients(self, output: str | None = None, input: str | None = None
+                     ) -> tuple[np.ndarray, np.ndarray]:
+        """Numerator and monic denominator of ``tf(output, input)``, highest power first.
+
+        The fast path for code that needs numbers, not a TransferFunction object.
+        """
+        return coefficient_function(type(self), self._check_input(input),
+                                    self._check_output(output))(self.values())
+
     def ss(self, outputs: str | tuple[str, ...] | list[str] | None = None) -> control.StateSpace:
         """State-space model with the laws' states, all inputs and the given outputs."""
         outputs = (self.default_output,) if outputs is None else outputs
@@ -104,9 +113,6 @@ class LumpedModel(Model):
                                         self._check_output(output))(self.values())
         if not np.any(num):
             return 0.0
-        # a parameter at 0 can leave a factor s in both (v/f of a mass-damper): cancel it
-        while num[-1] == 0 and den[-1] == 0:
-            num, den = num[:-1], den[:-1]
         return math.inf if den[-1] == 0 else float(num[-1] / den[-1])
 
     def step_response(self, timepts=None, output: str | None = None) -> control.TimeResponseData:
@@ -131,13 +137,16 @@ class LumpedModel(Model):
                         ) -> control.TimeResponseData:
         """Response to an input signal sampled at ``timepts`` [s], from the named initial state."""
         states = self.laws().states
-        x0 = [initial.get(name, 0.0) for name in states]
-        if set(initial) - set(states):
-            raise ValueError(f"initial values are for the states {', '.join(states)}")
+        unknown = set(initial) - set(states)
+        if unknown:
+            raise ValueError(f"initial values are for the states {', '.join(states)}; "
+                             f"got {', '.join(sorted(unknown))}")
+        x0 = [check_value(name, initial.get(name, 0.0), self.laws().signal(name).unit, "real")
+              for name in states]
         return control.forced_response(self.ss(outputs), timepts, inputs, x0)
 
     def poles(self) -> np.ndarray:
-        """Poles [rad/s] of the default transfer function, sorted by real part, then imaginary."""
+        """Poles [rad/s] of the default transfer function, largest real part (slowest) first."""
         roots = np.roots(self._denominator())
         return roots[np.lexsort((roots.imag, -roots.real))]
 
@@ -202,7 +211,7 @@ class SecondOrder:
     @property
     def wd(self) -> float:
         """Damped natural frequency wn·sqrt(1 - zeta²) [rad/s]; 0 unless underdamped."""
-        if self.damping not in ("undamped", "underdamped"):
+        if math.isnan(self.zeta) or self.damping not in ("undamped", "underdamped"):
             return 0.0
         return self.wn * math.sqrt(1 - self.zeta**2)
 

@@ -308,6 +308,9 @@ class GearTrain:
     stages: tuple[GearPair, ...]
 
     def __post_init__(self):
+        if isinstance(self.stages, GearPair):
+            raise TypeError("stages must be a sequence of GearPair; for one pair write "
+                            "GearTrain((pair,))")
         stages = tuple(self.stages)
         if not stages or not all(isinstance(g, GearPair) for g in stages):
             raise TypeError(f"stages must be a non-empty sequence of GearPair, got {self.stages!r}")

@@ -60,8 +60,9 @@ if _IpymplCanvas is not None:
                 return None
             pixels = np.asarray(self.get_renderer().buffer_rgba())
             buff = pixels.view(np.uint32).squeeze(2)
-            if (self._force_full or buff.shape != self._last_buff.shape
-                    or (pixels[:, :, 3] != 255).any()):
+            # new_figure makes every figure opaque, so unlike matplotlib's version
+            # this needs no scan for transparent pixels before sending a diff
+            if self._force_full or buff.shape != self._last_buff.shape:
                 self.set_image_mode("full")
                 output = buff
             else:
@@ -82,7 +83,8 @@ def new_figure(figsize, use_ipympl: bool | None = None) -> Figure:
     ``use_ipympl=None`` picks ipympl if it is installed; False gives a plain
     Agg canvas (the view then shows a PNG image widget).
     """
-    fig = Figure(figsize=figsize, dpi=100, layout=None)
+    fig = Figure(figsize=figsize, dpi=100, layout=None, facecolor="white")
+    fig.patch.set_alpha(1.0)
     if use_ipympl is None:
         use_ipympl = _IpymplCanvas is not None
     if use_ipympl:
@@ -107,22 +109,31 @@ def is_widget_canvas(fig: Figure) -> bool:
 
 
 class Blitter:
-    """Redraws only the animated artists of a figure over a cached background."""
+    """Redraws only the animated artists of a figure over cached backgrounds.
 
-    def __init__(self, fig: Figure, artists):
+    ``artists`` change when a parameter changes (response curves); ``fast``
+    ones change on every animation frame too (cursors, the moving drawing).
+    A frame restores a background that already holds the curves and draws
+    only the fast artists.
+    """
+
+    def __init__(self, fig: Figure, artists, fast=()):
         self.fig = fig
-        self.artists = list(artists)
+        self.slow, self.fast = list(artists), list(fast)
+        self.artists = self.slow + self.fast
         for artist in self.artists:
             artist.set_animated(True)
-        self._background = None
+        self._background = self._with_curves = None
         fig.canvas.mpl_connect("draw_event", self._on_draw)
 
     def _on_draw(self, event):
         self._background = self.fig.canvas.copy_from_bbox(self.fig.bbox)
-        self._draw_artists()
+        self._draw(self.slow)
+        self._with_curves = self.fig.canvas.copy_from_bbox(self.fig.bbox)
+        self._draw(self.fast)
 
-    def _draw_artists(self):
-        for artist in self.artists:
+    def _draw(self, artists):
+        for artist in artists:
             if artist.get_visible() and (artist.axes is None or artist.axes.get_visible()):
                 self.fig.draw_artist(artist)
 
@@ -130,14 +141,20 @@ class Blitter:
         """Render everything again (after limits, ticks or visibility change)."""
         self.fig.canvas.draw()
 
-    def update(self):
-        """Show the current state of the animated artists."""
+    def update(self, frame_only: bool = False):
+        """Show the current state of the animated artists; with ``frame_only`` the
+        curves are taken as unchanged since the last update."""
         if self._background is None:
-            self.fig.canvas.draw()          # first frame; captures the background
+            self.fig.canvas.draw()          # first frame; captures the backgrounds
             return
         canvas = self.fig.canvas
-        canvas.restore_region(self._background)
-        self._draw_artists()
+        if frame_only:
+            canvas.restore_region(self._with_curves)
+        else:
+            canvas.restore_region(self._background)
+            self._draw(self.slow)
+            self._with_curves = canvas.copy_from_bbox(self.fig.bbox)
+        self._draw(self.fast)
         canvas.blit(self.fig.bbox)
 
     def png(self) -> bytes:

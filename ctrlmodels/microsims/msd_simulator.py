@@ -203,8 +203,8 @@ class MSDSimulator:
         self.cursors = [ax.axvline(0, color="k", lw=0.8) for ax in (ax_x, ax_v)]
         self.dots = [ax.plot([], [], "o", color="k", ms=5)[0] for ax in (ax_x, ax_v)]
         self.lines = {"position": self.position_line, "velocity": self.velocity_line}
-        self.blitter = Blitter(fig, [*self.drawing.artists, self.position_line,
-                                     self.velocity_line, *self.cursors, *self.dots])
+        self.blitter = Blitter(fig, [self.position_line, self.velocity_line],
+                               fast=[*self.drawing.artists, *self.cursors, *self.dots])
         self.image = None if is_widget_canvas(fig) else widgets.Image(format="png")
 
     # ------------------------------------------------------------------ controls
@@ -308,7 +308,7 @@ class MSDSimulator:
             raise ValueError(f"frame must be between 0 and {FRAMES - 1}, got {frame!r}")
         self.frame = frame
         self._place(frame)
-        self.blitter.update()
+        self.blitter.update(frame_only=True)
         self._show()
 
     def _show(self):
