@@ -1,7 +1,9 @@
 """Interactive microsims (ipywidgets + matplotlib), one module per microsim."""
 
 from ._view import REGIME_COLORS
+from .dc_motor import DCMotorSimulator, motor_response
 from .msd_simulator import MSDSimulator, msd_response
 from .rlc_explorer import RLCExplorer, rlc_step_response
 
-__all__ = ["REGIME_COLORS", "MSDSimulator", "RLCExplorer", "msd_response", "rlc_step_response"]
+__all__ = ["REGIME_COLORS", "DCMotorSimulator", "MSDSimulator", "RLCExplorer",
+           "motor_response", "msd_response", "rlc_step_response"]

@@ -28,7 +28,7 @@ DEFAULTS = {"V": 12.0, "J": 0.01, "Ra": 1.0, "Kt": 0.05}
 RANGES = {"V": (0.0, 24.0), "J": (0.001, 0.1), "Ra": (0.5, 5.0), "Kt": (0.01, 0.1)}
 LA = 5e-3            # armature inductance [H] when included
 B = 1e-3             # viscous friction [N·m·s/rad]
-LOAD_TORQUE = 0.02   # load-torque step [N·m]
+LOAD_TORQUE = 0.1    # load-torque step [N·m]
 FRAMES = 121
 SCENARIOS = ("voltage", "load")
 
@@ -118,8 +118,9 @@ class MotorDrawing:
         ax.text(0.5, 1.5, "+\n−", ha="center", va="center", fontsize=8)
         ax.text(-0.1, 1.5, "$v_a$", ha="right", va="center", fontsize=10)
         zig = np.linspace(1.3, 2.5, 9)
+        ax.add_patch(Rectangle((1.3, 2.95), 1.2, 0.1, fc="w", ec="w", zorder=1))
         ax.plot(np.r_[1.1, zig, 2.7], np.r_[3.0, 3.0 + 0.15 * np.array(
-            [0, 1, -1, 1, -1, 1, -1, 1, 0]), 3.0], **k)                                # Ra
+            [0, 1, -1, 1, -1, 1, -1, 1, 0]), 3.0], zorder=2, **k)                      # Ra
         ax.text(1.9, 3.3, "$R_a$", ha="center", fontsize=10)
         coil_x = 3.0 + 0.3 * np.arange(4)
         self.inductor = [ax.add_patch(Rectangle((x, 2.95), 0.3, 0.1, fc="w", ec="w", zorder=1))
@@ -212,12 +213,12 @@ class DCMotorSimulator:
     def _build_figure(self, use_ipympl):
         fig = self.fig = new_figure((7.6, 4.6), use_ipympl)
         self.drawing = MotorDrawing(fig.add_axes((0.02, 0.6, 0.96, 0.39)))
-        grid = [(0.08, 0.33), (0.58, 0.33), (0.08, 0.08), (0.58, 0.08)]
+        grid = [(0.08, 0.36), (0.58, 0.36), (0.08, 0.09), (0.58, 0.09)]
         labels = [("i_a", "current $i_a$ [A]"), ("omega", "speed $\\omega$ [rad/s]"),
                   ("v_a", "voltage $v_a$ [V]"), ("torque", "torque [N·m]")]
         self.axes, self.lines, self.cursors, self.dots = {}, {}, [], []
         for (x, y), (name, label) in zip(grid, labels, strict=True):
-            ax = self.axes[name] = fig.add_axes((x, y, 0.4, 0.19))
+            ax = self.axes[name] = fig.add_axes((x, y, 0.4, 0.18))
             ax.set_title(label, fontsize=8, loc="left", pad=2)
             ax.tick_params(labelsize=7)
             ax.grid(alpha=0.3)
@@ -227,9 +228,10 @@ class DCMotorSimulator:
             self.dots.append(ax.plot([], [], "o", ms=4, color="k")[0])
         self.lines["tau_L"], = self.axes["torque"].plot([], [], "--", lw=1.4, color="0.3",
                                                          label="load $\\tau_L$")
-        self.axes["torque"].legend(fontsize=7, loc="lower right")
-        for name in ("v_a", "torque"):
-            self.axes[name].set_xlabel("time t", fontsize=8)
+        self.axes["torque"].legend(fontsize=7, loc="best")
+        for name in ("i_a", "omega"):
+            self.axes[name].tick_params(labelbottom=False)
+            self.axes[name].sharex(self.axes["v_a"])
         self.blitter = Blitter(fig, self.lines.values(),
                                fast=[*self.drawing.artists, *self.cursors, *self.dots])
         self.image = None if is_widget_canvas(fig) else widgets.Image(format="png")
