@@ -200,7 +200,6 @@ def test_without_ipympl_shows_a_png_that_follows_the_sliders():
 def test_display_bundle_has_live_and_static_views(explorer):
     bundle = explorer._repr_mimebundle_()
     assert "application/vnd.jupyter.widget-view+json" in bundle
-    assert bundle["image/png"]
     assert "<svg" in bundle["text/html"] and "data:image/png;base64," in bundle["text/html"]
     assert bundle["text/plain"].startswith("RLC Circuit Response Explorer")
 

@@ -211,11 +211,6 @@ def time_unit(span: float) -> tuple[float, str]:
     return 1.0, "s"
 
 
-def png_bundle(png: bytes, text: str) -> dict:
-    """A mime bundle holding a PNG picture and its plain-text description."""
-    return {"image/png": base64.b64encode(png).decode("ascii"), "text/plain": text}
-
-
 def static_panel(png: bytes, *html_parts: str) -> str:
     """A kernel-free rendering of a microsim: the figure beside its panels."""
     image = base64.b64encode(png).decode("ascii")
@@ -243,3 +238,66 @@ def eng(value: float, unit: str) -> str:
         if abs(value) >= factor:
             return f"{value / factor:.3g} {prefix}{unit}"
     return f"{value:.3g} {unit}"
+
+
+class MicrosimView:
+    """What every microsim view shares: driving sliders from code, range checks,
+    the PNG fallback and the display bundle (live widget + kernel-free HTML).
+
+    A subclass sets ``RANGES`` (name -> (low, high) in SI units) and
+    ``self.sliders``, and defines ``_on_slider()``, ``widget`` and ``static_html()``.
+    ``SLIDER_SCALE`` maps a name to the factor between SI and the slider's unit.
+    """
+
+    RANGES: dict[str, tuple[float, float]] = {}
+    SLIDER_SCALE: dict[str, float] = {}
+    _held = False
+    image = None
+
+    def check_range(self, name: str, value: float) -> None:
+        """Refuse a value outside the slider's range, naming control, range and value."""
+        if name not in self.RANGES:
+            raise TypeError(f"update() takes {', '.join(self.RANGES)}; got {name!r}")
+        low, high = self.RANGES[name]
+        if not low * (1 - 1e-9) <= value <= high * (1 + 1e-9):
+            raise ValueError(f"{name} must be between {low:g} and {high:g} on this microsim, "
+                             f"got {value!r}")
+
+    def update(self, **values: float) -> None:
+        """Move sliders from code, in SI units, then redraw once."""
+        for name, value in values.items():
+            self.check_range(name, value)
+        self._held = True
+        try:
+            for name, value in values.items():
+                self.sliders[name].value = value / self.SLIDER_SCALE.get(name, 1.0)
+        finally:
+            self._held = False
+        self._on_slider()
+
+    def slider_values(self) -> dict[str, float]:
+        """The sliders' values in SI units."""
+        return {name: slider.value * self.SLIDER_SCALE.get(name, 1.0)
+                for name, slider in self.sliders.items()}
+
+    def _show(self) -> None:
+        if self.image is not None:                   # no ipympl: show a PNG instead
+            self.image.value = self.blitter.png()
+
+    def _repr_mimebundle_(self, **kwargs):
+        bundle = {"text/plain": repr(self), "text/html": self.static_html()}
+        if self.image is None:
+            self.blitter.full_redraw()               # the static render reset the canvas
+        self._show()
+        live = self.widget._repr_mimebundle_(**kwargs)
+        bundle.update({k: v for k, v in live.items() if k != "text/plain"})
+        return bundle
+
+
+def float_slider(description: str, value: float, low: float, high: float, step: float,
+                 fmt: str = ".2f") -> widgets.FloatSlider:
+    """A linear slider from ``low`` to ``high`` (values in the label's unit)."""
+    return widgets.FloatSlider(value=value, min=low, max=high, step=step, readout_format=fmt,
+                               description=description, continuous_update=True,
+                               style={"description_width": "initial"},
+                               layout=widgets.Layout(width="330px"))

@@ -21,8 +21,8 @@ from scipy.integrate import cumulative_trapezoid
 
 from .. import analysis
 from ..electromechanical import DCMotor
-from ._view import (Blitter, html_table, is_widget_canvas, keep_or_rescale, new_figure,
-                    nice_ceiling, png_bundle, static_panel, time_unit)
+from ._view import (Blitter, MicrosimView, float_slider, html_table, is_widget_canvas,
+                    keep_or_rescale, new_figure, nice_ceiling, static_panel, time_unit)
 
 DEFAULTS = {"V": 12.0, "J": 0.01, "Ra": 1.0, "Kt": 0.05}
 RANGES = {"V": (0.0, 24.0), "J": (0.001, 0.1), "Ra": (0.5, 5.0), "Kt": (0.01, 0.1)}
@@ -168,7 +168,7 @@ class MotorDrawing:
         self.current.set_visible(abs(current) > 1e-3)
 
 
-class DCMotorSimulator:
+class DCMotorSimulator(MicrosimView):
     """DC Motor Model Visualization: voltage, inertia, resistance and torque constant
     on sliders; La on a toggle; voltage and load-torque steps; a Play control.
 
@@ -178,15 +178,17 @@ class DCMotorSimulator:
     ``readouts`` holds the numbers shown for the current frame.
     """
 
+    RANGES = RANGES
+
     def __init__(self, use_ipympl: bool | None = None, **values: float):
         values = {**DEFAULTS, **values}
         for name, value in values.items():
-            _check_range(name, value)
+            self.check_range(name, value)
         self.sliders = {
-            "V": _slider("V_a [V]", values["V"], *RANGES["V"], 0.5),
-            "J": _slider("J [kg·m²]", values["J"], *RANGES["J"], 0.001, ".3f"),
-            "Ra": _slider("R_a [Ω]", values["Ra"], *RANGES["Ra"], 0.05),
-            "Kt": _slider("K_t [N·m/A]", values["Kt"], *RANGES["Kt"], 0.001, ".3f"),
+            "V": float_slider("V_a [V]", values["V"], *RANGES["V"], 0.5),
+            "J": float_slider("J [kg·m²]", values["J"], *RANGES["J"], 0.001, ".3f"),
+            "Ra": float_slider("R_a [Ω]", values["Ra"], *RANGES["Ra"], 0.05),
+            "Kt": float_slider("K_t [N·m/A]", values["Kt"], *RANGES["Kt"], 0.001, ".3f"),
         }
         self.la_toggle = widgets.ToggleButton(value=True, description="include L_a",
                                               tooltip="include or neglect the armature inductance")
@@ -203,7 +205,7 @@ class DCMotorSimulator:
         self._build_figure(use_ipympl)
         self._render()
         for slider in self.sliders.values():
-            slider.observe(lambda _: self._render(), names="value")
+            slider.observe(self._on_slider, names="value")
         self.la_toggle.observe(lambda change: self.set_inductance(change["new"]), names="value")
         self.voltage_button.on_click(lambda _: self.apply("voltage"))
         self.load_button.on_click(lambda _: self.apply("load"))
@@ -237,23 +239,6 @@ class DCMotorSimulator:
         self.image = None if is_widget_canvas(fig) else widgets.Image(format="png")
 
     # ------------------------------------------------------------------ controls
-    def update(self, **values: float) -> None:
-        """Move sliders from code (SI units: V, kg·m², Ω, N·m/A)."""
-        unknown = set(values) - set(self.sliders)
-        if unknown:
-            raise TypeError(f"update() takes V, J, Ra, Kt; got {sorted(unknown)}")
-        for name, value in values.items():
-            _check_range(name, value)
-        self._held = True
-        try:
-            for name, value in values.items():
-                self.sliders[name].value = value
-        finally:
-            self._held = False
-        self._render()
-
-    _held = False
-
     def set_inductance(self, include: bool) -> None:
         """Include (True) or neglect (False) the armature inductance."""
         self.la_toggle.value = bool(include)
@@ -272,15 +257,13 @@ class DCMotorSimulator:
         self.play.value = 0
         self.play.playing = True
 
-    @property
-    def values(self) -> dict[str, float]:
-        return {name: slider.value for name, slider in self.sliders.items()}
+    def _on_slider(self, change=None):
+        if not self._held:
+            self._render()
 
     # ------------------------------------------------------------------ drawing
     def _render(self) -> None:
-        if self._held:
-            return
-        values = self.values
+        values = self.slider_values()
         model = self.model = motor(**values)
         self._effect = model.inductance_effect(warn=False)
         self._tau_m = model.tau_m
@@ -344,10 +327,6 @@ class DCMotorSimulator:
         self.blitter.update(frame_only=True)
         self._show()
 
-    def _show(self):
-        if self.image is not None:
-            self.image.value = self.blitter.png()
-
     @property
     def readouts(self) -> dict:
         """The numbers the panel shows at the current frame (SI units)."""
@@ -398,7 +377,7 @@ class DCMotorSimulator:
         return widgets.VBox([canvas, widgets.HBox([controls, self.readout_html])])
 
     def __repr__(self) -> str:
-        v = self.values
+        v = self.slider_values()
         m = self.model
         return (f"DC Motor Model Visualization: V_a = {v['V']:.3g} V, J = {v['J']:.3g} kg·m², "
                 f"Ra = {v['Ra']:.3g} Ω, Kt = Ke = {v['Kt']:.3g}; tau_e = "
@@ -425,31 +404,5 @@ class DCMotorSimulator:
             default_mode="loop")
 
     def static_html(self) -> str:
+        """The microsim as it stands, as HTML that needs no kernel: picture and animation."""
         return static_panel(self.blitter.png(), self.readout_html.value) + self.animation_html()
-
-    def _repr_mimebundle_(self, **kwargs):
-        png = self.blitter.png()
-        bundle = png_bundle(png, repr(self))
-        bundle["text/html"] = static_panel(png, self.readout_html.value) + self.animation_html()
-        if self.image is None:
-            self.blitter.full_redraw()
-        self._show()
-        live = self.widget._repr_mimebundle_(**kwargs)
-        bundle.update({k: v for k, v in live.items() if k != "text/plain"})
-        return bundle
-
-
-def _slider(description, value, low, high, step, fmt=".2f"):
-    return widgets.FloatSlider(value=value, min=low, max=high, step=step, readout_format=fmt,
-                               description=description, continuous_update=True,
-                               style={"description_width": "initial"},
-                               layout=widgets.Layout(width="330px"))
-
-
-def _check_range(name: str, value: float) -> None:
-    if name not in RANGES:
-        raise TypeError(f"unknown control {name!r}; the controls are {', '.join(RANGES)}")
-    low, high = RANGES[name]
-    if not low <= value <= high:
-        raise ValueError(f"{name} must be between {low:g} and {high:g} on this microsim, "
-                         f"got {value!r}")

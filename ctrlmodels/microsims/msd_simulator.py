@@ -17,8 +17,9 @@ from matplotlib.patches import FancyArrow, Rectangle
 
 from .. import analysis
 from ..mechanical import MassSpringDamper
-from ._view import (REGIME_COLORS, Blitter, eng, html_table, is_widget_canvas, keep_or_rescale,
-                    new_figure, nice_ceiling, png_bundle, static_panel, time_unit)
+from ._view import (REGIME_COLORS, Blitter, MicrosimView, eng, float_slider, html_table,
+                    is_widget_canvas, keep_or_rescale, new_figure, nice_ceiling, static_panel,
+                    time_unit)
 
 DEFAULTS = {"m": 2.0, "b": 4.0, "k": 50.0}
 RANGES = {"m": (0.5, 10.0), "b": (0.0, 20.0), "k": (10.0, 200.0)}   # kg, N·s/m, N/m
@@ -132,7 +133,7 @@ class MassSpringDrawing:
         self.arrow.set_visible(force > 0)
 
 
-class MSDSimulator:
+class MSDSimulator(MicrosimView):
     """Mass-Spring-Damper Simulator: set m, b, k, push the mass, play the motion.
 
     Parameters
@@ -152,15 +153,17 @@ class MSDSimulator:
     numbers shown.
     """
 
+    RANGES = RANGES
+
     def __init__(self, m: float = DEFAULTS["m"], b: float = DEFAULTS["b"],
                  k: float = DEFAULTS["k"], use_ipympl: bool | None = None):
         self.model = MassSpringDamper(m=m, b=b, k=k)
         for name in ("m", "b", "k"):
-            _check_range(name, getattr(self.model, name))
+            self.check_range(name, getattr(self.model, name))
         self.sliders = {
-            "m": _slider("m [kg]", m, *RANGES["m"], 0.1),
-            "b": _slider("b [N·s/m]", b, *RANGES["b"], 0.1),
-            "k": _slider("k [N/m]", k, *RANGES["k"], 1.0),
+            "m": float_slider("m [kg]", m, *RANGES["m"], 0.1),
+            "b": float_slider("b [N·s/m]", b, *RANGES["b"], 0.1),
+            "k": float_slider("k [N/m]", k, *RANGES["k"], 1.0, ".0f"),
         }
         self.step_button = widgets.Button(description="Step force", icon="arrow-right",
                                           tooltip=f"Apply a constant {STEP_FORCE:g} N from t = 0")
@@ -208,23 +211,6 @@ class MSDSimulator:
         self.image = None if is_widget_canvas(fig) else widgets.Image(format="png")
 
     # ------------------------------------------------------------------ controls
-    def update(self, **values) -> None:
-        """Move sliders from code: ``update(m=1.5, k=120)`` (SI units)."""
-        unknown = set(values) - set(self.sliders)
-        if unknown:
-            raise TypeError(f"update() takes m, b, k; got {sorted(unknown)}")
-        for name, value in values.items():
-            _check_range(name, value)
-        self._held = True
-        try:
-            for name, value in values.items():
-                self.sliders[name].value = value
-        finally:
-            self._held = False
-        self._on_slider()
-
-    _held = False
-
     def apply(self, excitation: str) -> None:
         """Press a button: 'step' or 'impulse' (from rest), then play from the start."""
         if excitation not in ("step", "impulse"):
@@ -248,10 +234,8 @@ class MSDSimulator:
         self.play.playing = True
 
     def _on_slider(self, change=None):
-        if self._held:
-            return
-        self._render(dataclasses.replace(self.model, **{n: s.value
-                                                        for n, s in self.sliders.items()}))
+        if not self._held:
+            self._render(dataclasses.replace(self.model, **self.slider_values()))
 
     # ------------------------------------------------------------------ drawing
     def _render(self, model: MassSpringDamper) -> None:
@@ -311,10 +295,6 @@ class MSDSimulator:
         self.blitter.update(frame_only=True)
         self._show()
 
-    def _show(self):
-        if self.image is not None:
-            self.image.value = self.blitter.png()
-
     @property
     def readouts(self) -> dict:
         """The numbers the panel shows, unformatted (SI units)."""
@@ -364,17 +344,6 @@ class MSDSimulator:
         return (static_panel(self.blitter.png(), self.readout_html.value)
                 + self.animation_html())
 
-    def _repr_mimebundle_(self, **kwargs):
-        png = self.blitter.png()
-        bundle = png_bundle(png, repr(self))
-        bundle["text/html"] = (static_panel(png, self.readout_html.value)
-                               + self.animation_html())
-        if self.image is None:
-            self.blitter.full_redraw()
-        self._show()
-        live = self.widget._repr_mimebundle_(**kwargs)
-        bundle.update({k: v for k, v in live.items() if k != "text/plain"})
-        return bundle
 
 
 def readout_table(r: MSDResponse) -> str:
@@ -391,17 +360,3 @@ def readout_table(r: MSDResponse) -> str:
         ("static deflection F/k", eng(STEP_FORCE / r.model.k, "m")),
     ]
     return html_table(rows)
-
-
-def _slider(description, value, low, high, step):
-    return widgets.FloatSlider(value=value, min=low, max=high, step=step,
-                               description=description, continuous_update=True,
-                               style={"description_width": "initial"},
-                               layout=widgets.Layout(width="330px"))
-
-
-def _check_range(name: str, value: float) -> None:
-    low, high = RANGES[name]
-    if not low <= value <= high:
-        raise ValueError(f"{name} must be between {low:g} and {high:g} on this microsim, "
-                         f"got {value!r}")

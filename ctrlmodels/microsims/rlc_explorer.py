@@ -20,19 +20,8 @@ from matplotlib.lines import Line2D
 
 from .. import analysis
 from ..electrical import SeriesRLC
-from ._view import (
-    REGIME_COLORS,
-    Blitter,
-    eng,
-    html_table,
-    is_widget_canvas,
-    log_slider,
-    new_figure,
-    nice_ceiling,
-    png_bundle,
-    static_panel,
-    time_unit,
-)
+from ._view import (REGIME_COLORS, Blitter, MicrosimView, eng, html_table, is_widget_canvas,
+                    log_slider, new_figure, nice_ceiling, static_panel, time_unit)
 
 DEFAULTS = {"R": 100.0, "L": 0.1, "C": 10e-6}
 RANGES = {"R": (1.0, 1000.0), "L": (1e-3, 1.0), "C": (0.1e-6, 100e-6)}  # SI units
@@ -86,7 +75,7 @@ def format_pole(p: complex) -> str:
     return f"{p.real:.4g} {'+' if p.imag > 0 else '−'} j{abs(p.imag):.4g}"
 
 
-class RLCExplorer:
+class RLCExplorer(MicrosimView):
     """RLC Circuit Response Explorer: drag R, L, C and watch the step response.
 
     Parameters
@@ -104,11 +93,14 @@ class RLCExplorer:
     holds the numbers shown; ``lines`` the plotted artists.
     """
 
+    RANGES = RANGES
+    SLIDER_SCALE = {"C": C_DISPLAY}
+
     def __init__(self, R: float = DEFAULTS["R"], L: float = DEFAULTS["L"],
                  C: float = DEFAULTS["C"], use_ipympl: bool | None = None):
         self.model = SeriesRLC(R=R, L=L, C=C)
         for name in ("R", "L", "C"):
-            _check_range(name, getattr(self.model, name))
+            self.check_range(name, getattr(self.model, name))
         self.sliders = {
             "R": log_slider("R [Ω]", R, *RANGES["R"]),
             "L": log_slider("L [H]", L, *RANGES["L"]),
@@ -169,41 +161,13 @@ class RLCExplorer:
         self.schematic_html = widgets.HTML()
 
     # ------------------------------------------------------------------ updates
-    def update(self, **values) -> None:
-        """Move sliders from code: ``update(R=50, C=1e-6)`` (SI units)."""
-        unknown = set(values) - set(self.sliders)
-        if unknown:
-            raise TypeError(f"update() takes R, L, C; got {sorted(unknown)}")
-        for name, value in values.items():
-            _check_range(name, value)
-        with self._hold():
-            for name, value in values.items():
-                self.sliders[name].value = value / (C_DISPLAY if name == "C" else 1.0)
-        self._on_slider()
-
     def reset(self) -> None:
         """Back to the default circuit."""
         self.update(**DEFAULTS)
 
-    def _hold(self):
-        explorer = self
-
-        class _Hold:
-            def __enter__(self):
-                explorer._held = True
-
-            def __exit__(self, *exc):
-                explorer._held = False
-        return _Hold()
-
-    _held = False
-
     def _on_slider(self, change=None):
-        if self._held:
-            return
-        values = {name: slider.value for name, slider in self.sliders.items()}
-        values["C"] *= C_DISPLAY
-        self._render(dataclasses.replace(self.model, **values))
+        if not self._held:
+            self._render(dataclasses.replace(self.model, **self.slider_values()))
 
     def _on_toggle(self, change):
         self.pole_ax.set_visible(change["new"])
@@ -250,10 +214,6 @@ class RLCExplorer:
             self.blitter.update()
         self._show()
 
-    def _show(self):
-        if self.image is not None:
-            self.image.value = self.blitter.png()
-
     @property
     def readouts(self) -> dict:
         """The numbers the panel shows, unformatted (SI units)."""
@@ -284,18 +244,6 @@ class RLCExplorer:
         """The microsim as it stands, as HTML that needs no kernel."""
         return static_panel(self.blitter.png(), self.schematic_html.value,
                             self.readout_html.value)
-
-    def _repr_mimebundle_(self, **kwargs):
-        png = self.blitter.png()
-        bundle = png_bundle(png, repr(self))
-        bundle["text/html"] = static_panel(png, self.schematic_html.value,
-                                           self.readout_html.value)
-        if self.image is None:
-            self.blitter.full_redraw()
-        self._show()
-        live = self.widget._repr_mimebundle_(**kwargs)
-        bundle.update({k: v for k, v in live.items() if k != "text/plain"})
-        return bundle
 
 
 POLE_AXIS_LEFT = -2.5
@@ -337,10 +285,3 @@ def schematic_svg(model: SeriesRLC) -> str:
         _SCHEMATIC_TEMPLATE = svg.replace("<svg ", '<svg style="width:260px;height:auto" ', 1)
     return (_SCHEMATIC_TEMPLATE.replace("@R@", eng(model.R, "Ω"))
             .replace("@L@", eng(model.L, "H")).replace("@C@", eng(model.C, "F")))
-
-
-def _check_range(name: str, value: float) -> None:
-    low, high = RANGES[name]
-    if not low * (1 - 1e-9) <= value <= high * (1 + 1e-9):
-        raise ValueError(f"{name} must be between {low:g} and {high:g} on this microsim, "
-                         f"got {value!r}")
