@@ -29,11 +29,24 @@ from .mechanical import GearTrain, RotationalSystem
 FAIR_INDUCTANCE_RATIO = 0.1
 
 
-def _armature_signals():
-    return (Signal("v_a", "V", "armature voltage"), Signal("i_a", "A", "armature current"),
-            Signal("e_b", "V", "back-EMF"), Signal("tau_m", "N*m", "motor torque"),
-            Signal("tau_L", "N*m", "load torque"), Signal("omega", "rad/s", "angular velocity"),
-            Signal("theta", "rad", "shaft angle"))
+def _armature_laws(Ra, Kt, Ke, J, B, La=None) -> Laws:
+    """The armature-controlled motor's laws; without ``La`` the winding is purely resistive."""
+    names = ("v_a", "i_a", "e_b", "tau_m", "tau_L", "omega", "theta")
+    v_a, i_a, e_b, tau_m, tau_L, omega, theta = (time_signal(n) for n in names)
+    winding = Ra * i_a + (0 if La is None else La * i_a.diff())
+    return Laws(
+        signals=(Signal("v_a", "V", "armature voltage"), Signal("i_a", "A", "armature current"),
+                 Signal("e_b", "V", "back-EMF"), Signal("tau_m", "N*m", "motor torque"),
+                 Signal("tau_L", "N*m", "load torque"),
+                 Signal("omega", "rad/s", "angular velocity"),
+                 Signal("theta", "rad", "shaft angle")),
+        element_laws=(sympy.Eq(e_b, Ke * omega), sympy.Eq(tau_m, Kt * i_a),
+                      sympy.Eq(omega, theta.diff())),
+        conservation_laws=(sympy.Eq(v_a, winding + e_b),
+                           sympy.Eq(J * omega.diff(), tau_m - B * omega - tau_L)),
+        conservation_name="Kirchhoff's voltage law (armature) and Newton's law (rotor)",
+        states=("omega", "theta") if La is None else ("i_a", "omega", "theta"),
+        inputs=("v_a", "tau_L"))
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True, slots=True)
@@ -81,17 +94,7 @@ class DCMotor(SecondOrder, LumpedModel):
     @classmethod
     @functools.cache
     def laws(cls) -> Laws:
-        Ra, La, Kt, Ke, J, B = _symbols(cls).values()
-        v_a, i_a, e_b, tau_m, tau_L, omega, theta = (time_signal(s.name)
-                                                     for s in _armature_signals())
-        return Laws(
-            signals=_armature_signals(),
-            element_laws=(sympy.Eq(e_b, Ke * omega), sympy.Eq(tau_m, Kt * i_a),
-                          sympy.Eq(omega, theta.diff())),
-            conservation_laws=(sympy.Eq(v_a, Ra * i_a + La * i_a.diff() + e_b),
-                               sympy.Eq(J * omega.diff(), tau_m - B * omega - tau_L)),
-            conservation_name="Kirchhoff's voltage law (armature) and Newton's law (rotor)",
-            states=("i_a", "omega", "theta"), inputs=("v_a", "tau_L"))
+        return _armature_laws(**_symbols(cls))
 
     def simplified(self) -> SimplifiedDCMotor:
         """The same motor with La neglected: K_m/(tau_m s + 1)."""
@@ -231,17 +234,7 @@ class SimplifiedDCMotor(FirstOrder, LumpedModel):
     @classmethod
     @functools.cache
     def laws(cls) -> Laws:
-        Ra, Kt, Ke, J, B = _symbols(cls).values()
-        v_a, i_a, e_b, tau_m, tau_L, omega, theta = (time_signal(s.name)
-                                                     for s in _armature_signals())
-        return Laws(
-            signals=_armature_signals(),
-            element_laws=(sympy.Eq(e_b, Ke * omega), sympy.Eq(tau_m, Kt * i_a),
-                          sympy.Eq(omega, theta.diff())),
-            conservation_laws=(sympy.Eq(v_a, Ra * i_a + e_b),
-                               sympy.Eq(J * omega.diff(), tau_m - B * omega - tau_L)),
-            conservation_name="Kirchhoff's voltage law (armature) and Newton's law (rotor)",
-            states=("omega", "theta"), inputs=("v_a", "tau_L"))
+        return _armature_laws(**_symbols(cls))
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True, slots=True)

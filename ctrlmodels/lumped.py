@@ -125,25 +125,23 @@ class LumpedModel(Model):
         States not named start at 0; the outputs are the states.
         """
         states = self.laws().states
-        unknown = set(initial) - set(states)
-        if unknown:
-            raise ValueError(f"initial values are for the states {', '.join(states)}; "
-                             f"got {', '.join(sorted(unknown))}")
-        x0 = [check_value(name, initial.get(name, 0.0), self.laws().signal(name).unit, "real")
-              for name in states]
-        return control.initial_response(self.ss(states), timepts, x0)
+        return control.initial_response(self.ss(states), timepts, self._initial_state(initial))
 
     def forced_response(self, timepts, inputs, outputs=None, **initial: float
                         ) -> control.TimeResponseData:
         """Response to an input signal sampled at ``timepts`` [s], from the named initial state."""
+        return control.forced_response(self.ss(outputs), timepts, inputs,
+                                       self._initial_state(initial))
+
+    def _initial_state(self, initial: dict) -> list[float]:
+        """The state vector from values given by state name (others 0), checked."""
         states = self.laws().states
         unknown = set(initial) - set(states)
         if unknown:
             raise ValueError(f"initial values are for the states {', '.join(states)}; "
                              f"got {', '.join(sorted(unknown))}")
-        x0 = [check_value(name, initial.get(name, 0.0), self.laws().signal(name).unit, "real")
-              for name in states]
-        return control.forced_response(self.ss(outputs), timepts, inputs, x0)
+        return [check_value(name, initial.get(name, 0.0), self.laws().signal(name).unit, "real")
+                for name in states]
 
     def poles(self) -> np.ndarray:
         """Poles [rad/s] of the default transfer function, largest real part (slowest) first."""

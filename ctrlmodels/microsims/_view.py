@@ -280,6 +280,21 @@ class MicrosimView:
         return {name: slider.value * self.SLIDER_SCALE.get(name, 1.0)
                 for name, slider in self.sliders.items()}
 
+    FRAMES = 121          # animation frames over the plotted span (animated microsims)
+
+    def frame_index(self, frame: int) -> int:
+        """The sample of the response shown at animation frame ``frame``."""
+        return round(frame * (len(self.response_data.timepts) - 1) / (self.FRAMES - 1))
+
+    def show_frame(self, frame: int) -> None:
+        """Show the drawing and the time cursors at animation frame ``frame``."""
+        if not 0 <= frame < self.FRAMES:
+            raise ValueError(f"frame must be between 0 and {self.FRAMES - 1}, got {frame!r}")
+        self.frame = frame
+        self._place(frame)
+        self.blitter.update(frame_only=True)
+        self._show()
+
     def _show(self) -> None:
         if self.image is not None:                   # no ipympl: show a PNG instead
             self.image.value = self.blitter.png()

@@ -179,6 +179,7 @@ class DCMotorSimulator(MicrosimView):
     """
 
     RANGES = RANGES
+    FRAMES = FRAMES
 
     def __init__(self, use_ipympl: bool | None = None, **values: float):
         values = {**DEFAULTS, **values}
@@ -302,10 +303,6 @@ class DCMotorSimulator(MicrosimView):
             self.blitter.update()
         self._show()
 
-    def frame_index(self, frame: int) -> int:
-        """The sample of the response shown at animation frame ``frame``."""
-        return round(frame * (len(self.response_data.timepts) - 1) / (FRAMES - 1))
-
     def _place(self, frame: int) -> None:
         r = self.response_data
         i = self.frame_index(frame)
@@ -317,15 +314,6 @@ class DCMotorSimulator(MicrosimView):
             cursor.set_xdata([t, t])
             dot.set_data([t], [y])
         self.readout_html.value = self._readout_table(i)
-
-    def show_frame(self, frame: int) -> None:
-        """Show the circuit, the rotor and the cursors at animation frame ``frame``."""
-        if not 0 <= frame < FRAMES:
-            raise ValueError(f"frame must be between 0 and {FRAMES - 1}, got {frame!r}")
-        self.frame = frame
-        self._place(frame)
-        self.blitter.update(frame_only=True)
-        self._show()
 
     @property
     def readouts(self) -> dict:

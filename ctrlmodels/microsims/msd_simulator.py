@@ -154,6 +154,7 @@ class MSDSimulator(MicrosimView):
     """
 
     RANGES = RANGES
+    FRAMES = FRAMES
 
     def __init__(self, m: float = DEFAULTS["m"], b: float = DEFAULTS["b"],
                  k: float = DEFAULTS["k"], use_ipympl: bool | None = None):
@@ -267,10 +268,6 @@ class MSDSimulator(MicrosimView):
             self.blitter.update()
         self._show()
 
-    def frame_index(self, frame: int) -> int:
-        """The sample of the response shown at animation frame ``frame``."""
-        return round(frame * (len(self.response_data.timepts) - 1) / (FRAMES - 1))
-
     def drawing_shift(self, x: float) -> float:
         """Drawing units the mass moves for a displacement x [m] (the plot's limit -> 1.6)."""
         return 1.6 * x / self._x_limit
@@ -285,15 +282,6 @@ class MSDSimulator(MicrosimView):
         for cursor, dot, y in zip(self.cursors, self.dots, (r.x[i], r.v[i]), strict=True):
             cursor.set_xdata([t, t])
             dot.set_data([t], [y])
-
-    def show_frame(self, frame: int) -> None:
-        """Show the mass and the time cursors at animation frame ``frame`` (0 to FRAMES-1)."""
-        if not 0 <= frame < FRAMES:
-            raise ValueError(f"frame must be between 0 and {FRAMES - 1}, got {frame!r}")
-        self.frame = frame
-        self._place(frame)
-        self.blitter.update(frame_only=True)
-        self._show()
 
     @property
     def readouts(self) -> dict:
