@@ -108,12 +108,14 @@ class LumpedModel(Model):
             self.values())[1]
 
     def dc_gain(self, output: str | None = None, input: str | None = None) -> float:
-        """Steady-state output per unit constant input (inf for an integrating output)."""
+        """Steady-state output per unit constant input (±inf for an integrating output)."""
         num, den = coefficient_function(type(self), self._check_input(input),
                                         self._check_output(output))(self.values())
         if not np.any(num):
             return 0.0
-        return math.inf if den[-1] == 0 else float(num[-1] / den[-1])
+        if den[-1] == 0:       # near s = 0, G ~ num[-1]/(d_k s^k): the output runs off that way
+            return math.copysign(math.inf, num[-1] * den[np.flatnonzero(den)[-1]])
+        return float(num[-1] / den[-1])
 
     def step_response(self, timepts=None, output: str | None = None) -> control.TimeResponseData:
         """Response of ``output`` to a unit step of the input, from rest (python-control)."""
@@ -224,7 +226,7 @@ class SecondOrder:
         Slowest first; a complex pair with the negative imaginary part first.
         """
         if self._denominator()[2] == 0:             # no restoring element: 0 and -a1
-            return np.array([0.0, -self._denominator()[1]], dtype=complex)
+            return np.array([0.0, 0.0 - self._denominator()[1]], dtype=complex)
         return analysis.second_order_poles(self.wn, self.zeta)
 
     def step_metrics(self) -> analysis.StepMetrics:

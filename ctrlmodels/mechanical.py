@@ -340,13 +340,13 @@ class GearTrain:
         """Torque [N·m] on each shaft, input first (ideal gears conserve power)."""
         return tau_in * np.cumprod([1.0] + [stage.N for stage in self.stages])
 
-    def output_speed(self, omega_in: float) -> float:
-        """Output angular velocity ω_in/N [rad/s]."""
-        return float(self.shaft_speeds(omega_in)[-1])
+    def output_speed(self, omega_in):
+        """Output angular velocity ω_in/N [rad/s] (a number or an array)."""
+        return omega_in / self.N
 
-    def output_torque(self, tau_in: float) -> float:
-        """Output torque N·τ_in [N·m]."""
-        return float(self.shaft_torques(tau_in)[-1])
+    def output_torque(self, tau_in):
+        """Output torque N·τ_in [N·m] (a number or an array)."""
+        return tau_in * self.N
 
     def reflect_to_input(self, value: float) -> float:
         """An output-shaft inertia [kg·m²], damping [N·m·s/rad] or stiffness [N·m/rad]

@@ -13,18 +13,31 @@ import base64
 import io
 import math
 import struct
+import sys
 import warnings
 import zlib
 
 import ipywidgets as widgets
+import matplotlib
 import numpy as np
 from matplotlib.figure import Figure
 
+_backend = dict.__getitem__(matplotlib.rcParams, "backend")
 try:
     from ipympl.backend_nbagg import Canvas as _IpymplCanvas
     from ipympl.backend_nbagg import FigureManager as _IpymplManager
 except ImportError:  # pragma: no cover - ipympl is a dependency, but degrade without it
     _IpymplCanvas = None
+if dict.__getitem__(matplotlib.rcParams, "backend") != _backend:
+    # Importing ipympl makes it pyplot's backend.  The microsims make their own
+    # canvases, so the notebook's other figures keep the backend they had; in
+    # IPython the inline backend is restored through the magic, which also puts
+    # back the figure formatters ipympl's switch removed.
+    _shell = sys.modules["IPython"].get_ipython() if "IPython" in sys.modules else None
+    if _shell is not None and "inline" in str(_backend):
+        _shell.run_line_magic("matplotlib", "inline")
+    else:
+        matplotlib.use(_backend)
 
 
 def fast_png(rgba: np.ndarray, level: int = 1) -> bytes:
