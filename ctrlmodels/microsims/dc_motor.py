@@ -372,9 +372,9 @@ class DCMotorSimulator(MicrosimView):
                 f"{1e3 * m.electrical_time_constant:.3g} ms, tau_m = {m.tau_m:.4g} s, "
                 f"steady speed {m.steady_state(v['V'])['omega']:.4g} rad/s")
 
-    def animation_html(self, frames: int = 60) -> str:
+    def animation_html(self, frames: int = 30) -> str:
         """The circuit's current and the turning rotor as a kernel-free JavaScript animation."""
-        fig = Figure(figsize=(5.0, 2.2), dpi=80)
+        fig = Figure(figsize=(5.0, 2.2), dpi=72)
         drawing = MotorDrawing(fig.add_axes((0, 0, 1, 0.85)), self.la_toggle.value)
         label = fig.text(0.02, 0.9, "", fontsize=9)
         r = self.response_data
@@ -388,7 +388,7 @@ class DCMotorSimulator(MicrosimView):
                            f"ω = {r.omega[i]:.4g} rad/s")
             return [*drawing.artists, label]
 
-        return FuncAnimation(fig, draw, frames=frames, interval=50).to_jshtml(
+        return FuncAnimation(fig, draw, frames=frames, interval=80).to_jshtml(
             default_mode="loop")
 
     def static_html(self) -> str:

@@ -307,11 +307,11 @@ class MSDSimulator(MicrosimView):
         return (f"Mass-Spring-Damper Simulator: m = {r.model.m:.3g} kg, b = {r.model.b:.3g} N·s/m, "
                 f"k = {r.model.k:.3g} N/m; ωn = {r.wn:.4g} rad/s, ζ = {r.zeta:.4g} ({r.damping})")
 
-    def animation_html(self, frames: int = 60) -> str:
+    def animation_html(self, frames: int = 40) -> str:
         """The motion of the mass as a JavaScript animation that plays without a kernel."""
         from matplotlib.figure import Figure
 
-        fig = Figure(figsize=(4.2, 1.9), dpi=80)
+        fig = Figure(figsize=(4.2, 1.9), dpi=72)
         drawing = MassSpringDrawing(fig.add_axes((0, 0, 1, 0.86)))
         label = fig.text(0.02, 0.9, "", fontsize=9)
         r = self.response_data
@@ -324,7 +324,7 @@ class MSDSimulator(MicrosimView):
             label.set_text(f"{r.excitation}: t = {r.timepts[i]:.2f} s, x = {r.x[i] * 100:.1f} cm")
             return [*drawing.artists, label]
 
-        animation = FuncAnimation(fig, draw, frames=frames, interval=50, blit=False)
+        animation = FuncAnimation(fig, draw, frames=frames, interval=80, blit=False)
         return animation.to_jshtml(default_mode="loop")
 
     def static_html(self) -> str:
