@@ -5,21 +5,28 @@ units (or pint quantities) and answers in python-control objects.
 """
 
 from .analysis import DAMPING_CLASSES, StepMetrics, classify_damping
+from .analogies import ANALOGIES, analog, analog_signal
 from .electrical import (ActiveLowPass, Differentiator, FilteredDifferentiator, Impedance,
-                         Integrator, InvertingAmplifier, InvertingStage, OpAmpPID, RCCircuit,
-                         RLCircuit, SeriesRLC)
+                         Integrator, InvertingAmplifier, InvertingStage, OpAmpPID, ParallelRC,
+                         ParallelRLC, RCCircuit, RLCircuit, SeriesRLC)
 from .electromechanical import (FAIR_INDUCTANCE_RATIO, DCMotor, FieldControlledMotor,
                                 InductanceEffect, MotorDrivenMass, SimplifiedDCMotor)
+from .fluid import LiquidTank, TurbulentTank
 from .mechanical import (LEVER_CLASSES, GearPair, GearTrain, Lever, MassSpringDamper, Pendulum,
                          RotationalSystem)
 
 __all__ = [
     "DAMPING_CLASSES", "StepMetrics", "classify_damping",
     "ActiveLowPass", "Differentiator", "FilteredDifferentiator", "Impedance", "Integrator",
-    "InvertingAmplifier", "InvertingStage", "OpAmpPID", "RCCircuit", "RLCircuit", "SeriesRLC",
+    "InvertingAmplifier", "InvertingStage", "OpAmpPID", "ParallelRC", "ParallelRLC",
+    "RCCircuit", "RLCircuit", "SeriesRLC",
     "LEVER_CLASSES", "GearPair", "GearTrain", "Lever", "MassSpringDamper", "Pendulum",
     "RotationalSystem",
     "FAIR_INDUCTANCE_RATIO", "DCMotor", "FieldControlledMotor", "InductanceEffect",
     "MotorDrivenMass", "SimplifiedDCMotor",
+    "LiquidTank", "TurbulentTank", "ThermalMass",
+    "ANALOGIES", "analog", "analog_signal",
 ]
+from .thermal import ThermalMass
+
 __version__ = "0.1.0"

@@ -24,7 +24,8 @@ import sympy
 t = sympy.Symbol("t", nonnegative=True)
 s = sympy.Symbol("s")
 
-_GREEK_CAPITALS = {"omega": "Omega", "theta": "Theta", "tau": "T", "phi": "Phi"}
+_GREEK_CAPITALS = {"omega": "Omega", "theta": "Theta", "tau": "T", "phi": "Phi",
+                   "lambda": "Lambda"}
 
 
 def laplace_name(name: str) -> str:

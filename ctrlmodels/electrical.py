@@ -183,8 +183,8 @@ class RLCircuit(FirstOrder, LumpedModel):
 class SeriesRLC(SecondOrder, LumpedModel):
     """Series RLC circuit driven by a voltage source.
 
-    The default output is the capacitor voltage ``v_C``; ``v_R``, ``v_L``
-    and the loop current ``i`` are available.
+    The default output is the capacitor voltage ``v_C``; ``v_R``, ``v_L``,
+    the loop current ``i`` and the capacitor charge ``q`` are available.
 
     Parameters
     ----------
@@ -214,13 +214,14 @@ class SeriesRLC(SecondOrder, LumpedModel):
     @functools.cache
     def laws(cls) -> Laws:
         R, L, C = parameter_symbols(cls).values()
-        v_in, v_R, v_L, v_C, i = (time_signal(n) for n in ("v_in", "v_R", "v_L", "v_C", "i"))
+        names = ("v_in", "v_R", "v_L", "v_C", "i", "q")
+        v_in, v_R, v_L, v_C, i, q = (time_signal(n) for n in names)
         return Laws(
             signals=(Signal("v_in", _V, "source voltage"), Signal("v_R", _V, "resistor voltage"),
                      Signal("v_L", _V, "inductor voltage"), Signal("v_C", _V, "capacitor voltage"),
-                     Signal("i", "A", "loop current")),
+                     Signal("i", "A", "loop current"), Signal("q", "C", "capacitor charge")),
             element_laws=(sympy.Eq(v_R, R * i), sympy.Eq(v_L, L * i.diff()),
-                          sympy.Eq(i, C * v_C.diff())),
+                          sympy.Eq(i, C * v_C.diff()), sympy.Eq(q, C * v_C)),
             conservation_laws=(sympy.Eq(v_in, v_R + v_L + v_C),),
             conservation_name="Kirchhoff's voltage law around the loop",
             states=("v_C", "i"), inputs=("v_in",))
@@ -235,6 +236,101 @@ class SeriesRLC(SecondOrder, LumpedModel):
         zeta = check_value("zeta", zeta, "dimensionless", "nonnegative")
         L = check_value("L", L, "henry")
         return cls(R=2 * zeta * wn * L, L=L, C=1 / (wn**2 * L))
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True, slots=True)
+class ParallelRC(FirstOrder, LumpedModel):
+    """A current source driving a resistor and a capacitor in parallel.
+
+    V(s)/I_s(s) = R/(RCs + 1): the electrical analog of a tank or a heated body.
+
+    Parameters
+    ----------
+    R : float
+        Resistance [Ω], > 0.
+    C : float
+        Capacitance [F], > 0.
+
+    The default output is the node voltage ``v``; the branch currents
+    ``i_R`` and ``i_C`` are available.
+
+    Examples
+    --------
+    >>> ParallelRC(R=1e3, C=1e-6).dc_gain()
+    1000.0
+    """
+
+    R: float = param("ohm")
+    C: float = param("farad")
+
+    default_input: ClassVar[str] = "i_s"
+    default_output: ClassVar[str] = "v"
+    title: ClassVar[str] = "Parallel RC circuit, current driven"
+
+    @classmethod
+    @functools.cache
+    def laws(cls) -> Laws:
+        R, C = parameter_symbols(cls).values()
+        i_s, v, i_R, i_C = (time_signal(n) for n in ("i_s", "v", "i_R", "i_C"))
+        return Laws(
+            signals=(Signal("i_s", "A", "source current"), Signal("v", _V, "node voltage"),
+                     Signal("i_R", "A", "resistor current"),
+                     Signal("i_C", "A", "capacitor current")),
+            element_laws=(sympy.Eq(i_R, v / R), sympy.Eq(i_C, C * v.diff())),
+            conservation_laws=(sympy.Eq(i_s, i_R + i_C),),
+            conservation_name="Kirchhoff's current law at the top node",
+            states=("v",), inputs=("i_s",))
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True, slots=True)
+class ParallelRLC(SecondOrder, LumpedModel):
+    """A current source driving R, L and C in parallel.
+
+    Λ(s)/I_s(s) = 1/(C s² + s/R + 1/L), with λ the flux linkage of the
+    inductor (dλ/dt = v): the force-current analog of a mass-spring-damper.
+
+    Parameters
+    ----------
+    R : float
+        Resistance [Ω], > 0.
+    L : float
+        Inductance [H], > 0.
+    C : float
+        Capacitance [F], > 0.
+
+    The default output is the node voltage ``v``; the flux linkage
+    ``lambda`` and the branch currents ``i_R``, ``i_L``, ``i_C`` are available.
+
+    Examples
+    --------
+    >>> round(ParallelRLC(R=50.0, L=0.1, C=10e-6).zeta, 6)
+    1.0
+    """
+
+    R: float = param("ohm")
+    L: float = param("henry")
+    C: float = param("farad")
+
+    default_input: ClassVar[str] = "i_s"
+    default_output: ClassVar[str] = "v"
+    title: ClassVar[str] = "Parallel RLC circuit, current driven"
+
+    @classmethod
+    @functools.cache
+    def laws(cls) -> Laws:
+        R, L, C = parameter_symbols(cls).values()
+        names = ("i_s", "v", "i_R", "i_L", "i_C", "lambda")
+        i_s, v, i_R, i_L, i_C, flux = (time_signal(n) for n in names)
+        return Laws(
+            signals=(Signal("i_s", "A", "source current"), Signal("v", _V, "node voltage"),
+                     Signal("i_R", "A", "resistor current"), Signal("i_L", "A", "inductor current"),
+                     Signal("i_C", "A", "capacitor current"),
+                     Signal("lambda", "Wb", "inductor flux linkage")),
+            element_laws=(sympy.Eq(i_R, v / R), sympy.Eq(v, L * i_L.diff()),
+                          sympy.Eq(i_C, C * v.diff()), sympy.Eq(flux, L * i_L)),
+            conservation_laws=(sympy.Eq(i_s, i_R + i_L + i_C),),
+            conservation_name="Kirchhoff's current law at the top node",
+            states=("v", "i_L"), inputs=("i_s",))
 
 
 # --------------------------------------------------------------------------- op-amp stages
