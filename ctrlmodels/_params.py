@@ -16,6 +16,7 @@ _RULES = {
     "positive": (lambda x: x > 0, "> 0"),
     "nonnegative": (lambda x: x >= 0, ">= 0"),
     "real": (lambda x: True, "finite"),
+    "positive or open": (lambda x: x > 0, "> 0 (inf: the element is left out)"),
 }
 
 
@@ -26,8 +27,9 @@ def param(unit: str, rule: str = "positive", *, default=dataclasses.MISSING):
     ----------
     unit : str
         SI unit in pint's spelling, e.g. ``"ohm"`` or ``"N*s/m"``.
-    rule : {"positive", "nonnegative", "real"}
-        What values are physical.
+    rule : {"positive", "nonnegative", "real", "positive or open"}
+        What values are physical; "positive or open" also takes inf, an
+        element left out (a resistor of infinite resistance).
     default : float, optional
         Default value in SI units.
     """
@@ -61,7 +63,7 @@ def check_value(name: str, value, unit: str, rule: str = "positive") -> float:
             f"{name} must be a real number in [{unit}], got {value!r} "
             f"of type {type(value).__name__}")
     x = float(value)
-    if not math.isfinite(x):
+    if not math.isfinite(x) and not (rule == "positive or open" and x == math.inf):
         raise ValueError(f"{name} must be finite [{unit}], got {x!r}")
     test, text = _RULES[rule]
     if not test(x):

@@ -15,6 +15,8 @@ bodies "potential-voltage" (head or temperature ↔ voltage, flow ↔ current).
 from __future__ import annotations
 
 import dataclasses
+import functools
+import math
 
 from .electrical import ParallelRC, ParallelRLC, SeriesRLC
 from .fluid import LiquidTank
@@ -91,9 +93,14 @@ def analog(model: LumpedModel, target: type, analogy: str = "force-voltage") -> 
     pairs = c.parameters.items()
     if backwards:
         pairs = [(t, (s, reciprocal)) for s, (t, reciprocal) in pairs]
-    values = {new: (1 / getattr(model, old) if reciprocal else getattr(model, old))
+    values = {new: (_reciprocal(getattr(model, old)) if reciprocal else getattr(model, old))
               for old, (new, reciprocal) in pairs}
     return target(**values)
+
+
+def _reciprocal(x: float) -> float:
+    """1/x with 1/0 = inf and 1/inf = 0: a missing damper is a missing (open) resistor."""
+    return math.inf if x == 0 else 1 / x
 
 
 def analog_signal(model_class: type, target: type, signal: str,
@@ -114,7 +121,8 @@ def _unit_of(cls: type, name: str, reciprocal: bool = False) -> str:
     return f"{unit**-1 if reciprocal else unit:~P}"
 
 
-def mapping_rows(source: type, target: type, analogy: str) -> list[tuple[str, str]]:
+@functools.cache
+def mapping_rows(source: type, target: type, analogy: str) -> tuple[tuple[str, str], ...]:
     """(source quantity, target quantity) rows: signals first, then parameters."""
     c, backwards = correspondence(source, target, analogy)
     rows = []
@@ -128,7 +136,7 @@ def mapping_rows(source: type, target: type, analogy: str) -> list[tuple[str, st
         rows.append((f"${_tex(s)}$ [{_unit_of(source, s)}]",
                      f"${'1/' if reciprocal else ''}{_tex(t)}$ "
                      f"[{_unit_of(target, t, reciprocal)}]"))
-    return rows
+    return tuple(rows)
 
 
 def mapping_table(source: type, target: type, analogy: str) -> str:

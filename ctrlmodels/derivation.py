@@ -49,7 +49,7 @@ def laplace_signal(name: str):
 def parameter_symbols(model_class) -> dict[str, sympy.Symbol]:
     """Name -> sympy symbol of each parameter; the symbol's name is the field name."""
     assumptions = {"positive": {"positive": True}, "nonnegative": {"nonnegative": True},
-                   "real": {"real": True}}
+                   "real": {"real": True}, "positive or open": {"positive": True}}
     return {name: sympy.Symbol(name, **assumptions[meta["rule"]])
             for name, meta in model_class.parameters().items()}
 

@@ -243,6 +243,8 @@ class ParallelRC(FirstOrder, LumpedModel):
     """A current source driving a resistor and a capacitor in parallel.
 
     V(s)/I_s(s) = R/(RCs + 1): the electrical analog of a tank or a heated body.
+    The default output is the node voltage ``v``; the branch currents
+    ``i_R`` and ``i_C`` are available.
 
     Parameters
     ----------
@@ -250,9 +252,6 @@ class ParallelRC(FirstOrder, LumpedModel):
         Resistance [Ω], > 0.
     C : float
         Capacitance [F], > 0.
-
-    The default output is the node voltage ``v``; the branch currents
-    ``i_R`` and ``i_C`` are available.
 
     Examples
     --------
@@ -288,18 +287,17 @@ class ParallelRLC(SecondOrder, LumpedModel):
 
     Λ(s)/I_s(s) = 1/(C s² + s/R + 1/L), with λ the flux linkage of the
     inductor (dλ/dt = v): the force-current analog of a mass-spring-damper.
+    The default output is the node voltage ``v``; the flux linkage
+    ``lambda`` and the branch currents ``i_R``, ``i_L``, ``i_C`` are available.
 
     Parameters
     ----------
     R : float
-        Resistance [Ω], > 0.
+        Resistance [Ω], > 0; inf leaves the resistor out (an undamped LC tank).
     L : float
         Inductance [H], > 0.
     C : float
         Capacitance [F], > 0.
-
-    The default output is the node voltage ``v``; the flux linkage
-    ``lambda`` and the branch currents ``i_R``, ``i_L``, ``i_C`` are available.
 
     Examples
     --------
@@ -307,7 +305,7 @@ class ParallelRLC(SecondOrder, LumpedModel):
     1.0
     """
 
-    R: float = param("ohm")
+    R: float = param("ohm", "positive or open")
     L: float = param("henry")
     C: float = param("farad")
 

@@ -30,6 +30,7 @@ class LiquidTank(FirstOrder, LumpedModel):
     """A tank filled at the rate q_in and drained through a laminar outlet.
 
     A dh/dt = q_in - h/R, so H(s)/Q_in(s) = R/(A R s + 1) with tau = A R.
+    The default output is the level ``h``; the outflow ``q_out`` is available.
 
     Parameters
     ----------
@@ -37,8 +38,6 @@ class LiquidTank(FirstOrder, LumpedModel):
         Cross-sectional area [m²], > 0.
     R : float
         Outlet resistance, head per unit outflow [s/m²], > 0.
-
-    The default output is the level ``h``; the outflow ``q_out`` is available.
 
     Examples
     --------

@@ -29,6 +29,8 @@ class ThermalMass(FirstOrder, LumpedModel):
 
     C_th dT/dt = q_in - (T - T_amb)/R_th; with the rise θ = T - T_amb,
     Θ(s)/Q_in(s) = R_th/(R_th C_th s + 1) and tau_th = R_th C_th.
+    The default output is the rise ``theta`` [K]; the heat loss ``q_loss``
+    [W] is available.
 
     Parameters
     ----------
@@ -38,9 +40,6 @@ class ThermalMass(FirstOrder, LumpedModel):
         Thermal resistance to ambient [K/W], > 0.
     T_amb : float
         Ambient temperature [K], > 0 (a pint degC quantity is converted).
-
-    The default output is the rise ``theta`` [K]; the heat loss ``q_loss``
-    [W] is available.
 
     Examples
     --------

@@ -4,6 +4,8 @@ Independent references used here:
 
 * ``scipy.integrate.solve_ivp`` of the ODE x'' + 2 zeta wn x' + wn^2 x = wn^2;
 * ``control.step_info`` (python-control's own numerical metrics) on a fine grid;
+* ``control.step_response`` of the transfer function itself, for the closed-form
+  step of a general proper first- or second-order ``step_of``;
 * textbook closed forms written out below: overshoot 100 exp(-zeta pi/sqrt(1-zeta^2)),
   peak time pi/wd, first-order rise tau ln 9 and settling tau ln 50, the
   undamped rise (arccos 0.1 - arccos 0.9)/wn, and the critically damped levels
@@ -30,6 +32,7 @@ from ctrlmodels.analysis import (
     first_order_step,
     second_order_metrics,
     second_order_step,
+    step_of,
     time_window,
 )
 
@@ -387,3 +390,64 @@ def test_time_window_shows_ten_periods_when_undamped():
 def test_time_window_refuses_bad_zeta():
     with pytest.raises(ValueError, match="zeta must be >= 0"):
         time_window(1.0, math.nan)
+
+
+# ---------------------------------------------------------------- step of a proper tf
+
+# (numerator, monic denominator, span [s]); biproper cases jump by n2 (or n1) at t = 0
+STEP_OF_CASES = [
+    pytest.param([3.0], [1.0, 2.0], 5.0, id="first-order"),
+    pytest.param([0.5, 3.0], [1.0, 2.0], 5.0, id="first-order-biproper"),
+    pytest.param([2.0, 0.0], [1.0, 2.0], 5.0, id="first-order-high-pass"),
+    pytest.param([-1.0, 4.0], [1.0, 0.5], 20.0, id="first-order-biproper-nonminimum"),
+    pytest.param([1.5], [1.0, 0.0], 5.0, id="integrator"),
+    pytest.param([2.0, 1.5], [1.0, 0.0], 5.0, id="integrator-biproper"),
+    pytest.param([4.0], [1.0, 0.0, 4.0], 20.0, id="undamped"),
+    pytest.param([4.0], [1.0, 1.0, 4.0], 20.0, id="underdamped"),
+    pytest.param([4.0], [1.0, 4.0, 4.0], 10.0, id="critical"),              # a1² = 4 a0
+    pytest.param([4.0], [1.0, 10.0, 4.0], 30.0, id="overdamped"),
+    pytest.param([4.0], [1.0, 1e3, 4.0], 2e3, id="heavily-overdamped"),     # zeta = 250
+    pytest.param([1.0, 4.0], [1.0, 1.0, 4.0], 20.0, id="underdamped-with-zero"),
+    pytest.param([3.0, 0.0], [1.0, 10.0, 4.0], 30.0, id="overdamped-derivative"),
+    pytest.param([5.0, 0.0], [1.0, 0.0, 9.0], 10.0, id="undamped-derivative"),
+    pytest.param([2.0, 1.0, 4.0], [1.0, 1.0, 4.0], 20.0, id="underdamped-biproper"),
+    pytest.param([2.0, -3.0, 4.0], [1.0, 4.0, 4.0], 10.0, id="critical-biproper"),
+    pytest.param([2.0, -3.0, 4.0], [1.0, 10.0, 4.0], 30.0, id="overdamped-biproper"),
+    pytest.param([2.0, -3.0, 4.0], [1.0, 0.0, 4.0], 20.0, id="undamped-biproper"),
+    pytest.param([0.5, 0.0, 0.0], [1.0, 1.0, 4.0], 20.0, id="underdamped-s2"),
+    pytest.param([0.0, 0.0, 4.0], [1.0, 1.0, 4.0], 20.0, id="leading-zeros"),
+    pytest.param([1e6], [1.0, 2000.0, 5.02e4], 0.4, id="dc-motor"),         # ctrlmodels.DCMotor
+]
+
+
+@pytest.mark.parametrize(("num", "den", "span"), STEP_OF_CASES)
+def test_step_of_matches_python_control(num, den, span):
+    timepts = np.linspace(0, span, 1001)
+    expected = control.step_response(control.tf(num, den), timepts).outputs
+    np.testing.assert_allclose(step_of(num, den, timepts), expected, rtol=1e-9,
+                               atol=1e-12 * np.max(np.abs(expected)))
+
+
+@pytest.mark.parametrize(("num", "den", "span"), STEP_OF_CASES)
+def test_step_of_starts_at_the_high_frequency_gain(num, den, span):
+    # initial value theorem: y(0+) = lim s->inf s G(s)/s, the numerator's s^n coefficient
+    # (0 when strictly proper)
+    padded = [0.0] * (len(den) - len(num)) + list(num)
+    assert step_of(num, den, [0.0])[0] == pytest.approx(padded[0], rel=1e-12, abs=1e-15)
+
+
+@pytest.mark.parametrize(("num", "den"), [
+    ([3.0], [2.0, 1.0]),                    # not monic
+    ([1.0, 2.0, 3.0], [1.0, 2.0]),          # improper
+    ([1.0], [1.0, 2.0, 3.0, 4.0]),          # third order
+    ([1.0], [1.0]),                         # zeroth order
+])
+def test_step_of_refuses_what_it_cannot_do(num, den):
+    with pytest.raises(ValueError, match="monic first- or second-order denominator"):
+        step_of(num, den, [0.0, 1.0])
+
+
+@pytest.mark.parametrize("den", [[1.0, 1.0, 0.0], [1.0, 2.0, -3.0]])
+def test_step_of_refuses_a_second_order_denominator_without_a0_above_zero(den):
+    with pytest.raises(ValueError, match="a0 > 0"):
+        step_of([1.0], den, [0.0, 1.0])

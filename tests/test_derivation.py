@@ -114,7 +114,7 @@ def F(name):
     (RL, [sympy.Eq(F("V_R"), R * F("I")), sympy.Eq(F("V_L"), L * s * F("I")),
           sympy.Eq(F("V_in"), F("V_R") + F("V_L"))]),
     (RLC, [sympy.Eq(F("V_R"), R0 * F("I")), sympy.Eq(F("V_L"), L * s * F("I")),
-           sympy.Eq(F("I"), C * s * F("V_C")),
+           sympy.Eq(F("I"), C * s * F("V_C")), sympy.Eq(F("Q"), C * F("V_C")),
            sympy.Eq(F("V_in"), F("V_R") + F("V_L") + F("V_C"))]),
 ])
 def test_laplace_step_replaces_d_dt_by_s(model, expected):

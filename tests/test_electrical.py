@@ -83,6 +83,7 @@ RLC_FORMS = {
     "v_R": lambda s, R, L, C: R * C * s / (L * C * s**2 + R * C * s + 1),
     "v_L": lambda s, R, L, C: L * C * s**2 / (L * C * s**2 + R * C * s + 1),
     "i": lambda s, R, L, C: C * s / (L * C * s**2 + R * C * s + 1),
+    "q": lambda s, R, L, C: 1 / (L * s**2 + R * s + 1 / C),     # charge: Q = C V_C
 }
 
 
@@ -150,7 +151,7 @@ def test_ss_names_states_inputs_and_outputs(cls, states):
 @pytest.mark.parametrize(("cls", "expected"), [
     (RCCircuit, ("v_R", "v_C", "i")),
     (RLCircuit, ("v_R", "v_L", "i")),
-    (SeriesRLC, ("v_R", "v_L", "v_C", "i")),
+    (SeriesRLC, ("v_R", "v_L", "v_C", "i", "q")),
 ])
 def test_output_options(cls, expected):
     assert set(cls.outputs()) == set(expected)
@@ -201,7 +202,7 @@ def rlc_ode(timepts, R, L, C, v_in=1.0):
     # KVL v_in = R i + L di/dt + v_C with i = C dv_C/dt; state (v_C, i)
     return integrate(lambda t, x: [x[1] / C, (v_in - R * x[1] - x[0]) / L], [0.0, 0.0], timepts, {
         "v_C": lambda y: y[0], "i": lambda y: y[1], "v_R": lambda y: R * y[1],
-        "v_L": lambda y: v_in - R * y[1] - y[0]})
+        "v_L": lambda y: v_in - R * y[1] - y[0], "q": lambda y: C * y[0]})
 
 
 ODES = {RCCircuit: rc_ode, RLCircuit: rl_ode, SeriesRLC: rlc_ode}

@@ -1,9 +1,10 @@
 """Interactive microsims (ipywidgets + matplotlib), one module per microsim."""
 
 from ._view import REGIME_COLORS
+from .analog_comparison import AnalogComparison, analog_responses
 from .dc_motor import DCMotorSimulator, motor_response
 from .msd_simulator import MSDSimulator, msd_response
 from .rlc_explorer import RLCExplorer, rlc_step_response
 
-__all__ = ["REGIME_COLORS", "DCMotorSimulator", "MSDSimulator", "RLCExplorer",
-           "motor_response", "msd_response", "rlc_step_response"]
+__all__ = ["REGIME_COLORS", "AnalogComparison", "DCMotorSimulator", "MSDSimulator", "RLCExplorer",
+           "analog_responses", "motor_response", "msd_response", "rlc_step_response"]
