@@ -30,7 +30,7 @@ from ctrlmodels.microsims import DCMotorSimulator  # noqa: E402
 from ctrlmodels.microsims.dc_motor import FRAMES, RANGES, MotorDrawing, motor  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).parent))
-from _common import report, time_interleaved  # noqa: E402
+from _common import benchmark_microsim  # noqa: E402
 
 MOVES = 120
 
@@ -82,34 +82,9 @@ def baseline_widget():
 
 
 def main() -> None:
-    walk = slider_walk(MOVES)
-    frames = [dict(walk[-1], frame=(3 * n) % FRAMES) for n in range(1, MOVES + 1)]
-    live, headless = DCMotorSimulator(), DCMotorSimulator()
-    live.fig.canvas.syncing_data_url = False            # as with a browser connected
-    headless.fig.canvas.manager.web_sockets = []        # nobody to send frames to
-    baseline = baseline_widget()
-
-    def update(sim):
-        return lambda values: sim.update(**{n: values[n] for n in ("V", "J", "Ra", "Kt")})
-
-    def frame(sim):
-        return lambda values: sim.show_frame(values["frame"])
-
-    for values in walk[:3]:
-        update(live)(values), update(headless)(values), baseline(dict(values, frame=60))
-    moves = time_interleaved({"simulator: compute + redraw": update(headless),
-                              "simulator: + PNG frame for the browser": update(live),
-                              "baseline: interact + inline, new figure":
-                                  lambda v: baseline(dict(v, frame=60))}, walk)
-    report(f"DC Motor Model Visualization, {len(walk)} slider moves", moves,
-           "baseline: interact + inline, new figure")
-    for sim in (live, headless):
-        update(sim)(walk[-1])
-    played = time_interleaved({"simulator: compute + redraw": frame(headless),
-                               "simulator: + PNG frame for the browser": frame(live),
-                               "baseline: interact + inline, new figure": baseline}, frames)
-    report(f"DC Motor Model Visualization, {len(frames)} animation frames", played,
-           "baseline: interact + inline, new figure")
+    benchmark_microsim("DC Motor Model Visualization", DCMotorSimulator, slider_walk(MOVES),
+                       lambda sim, v: sim.update(**{n: v[n] for n in ("V", "J", "Ra", "Kt")}),
+                       baseline_widget())
 
 
 if __name__ == "__main__":

@@ -35,7 +35,7 @@ from ctrlmodels.microsims.msd_simulator import FRAMES, RANGES, STEP_FORCE  # noq
 from ctrlmodels.microsims.msd_simulator import MassSpringDrawing  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).parent))
-from _common import report, time_interleaved  # noqa: E402
+from _common import benchmark_microsim  # noqa: E402
 
 MOVES = 150
 
@@ -86,36 +86,9 @@ def baseline_widget():
 
 
 def main() -> None:
-    walk = slider_walk(MOVES)
-    frames = [dict(walk[-1], frame=(3 * n) % FRAMES) for n in range(1, MOVES + 1)]
-    live, headless = MSDSimulator(), MSDSimulator()
-    live.fig.canvas.syncing_data_url = False            # as with a browser connected
-    headless.fig.canvas.manager.web_sockets = []        # nobody to send frames to
-    baseline = baseline_widget()
-    for sim in (live, headless):
-        sim.show_frame(60)
-
-    def update(sim):
-        return lambda values: sim.update(**{n: values[n] for n in ("m", "b", "k")})
-
-    def frame(sim):
-        return lambda values: sim.show_frame(values["frame"])
-
-    for values in walk[:3]:                              # warm up
-        update(live)(values), update(headless)(values), baseline(dict(values, frame=60))
-    moves = time_interleaved({"simulator: compute + redraw": update(headless),
-                              "simulator: + PNG frame for the browser": update(live),
-                              "baseline: interact + inline, new figure":
-                                  lambda v: baseline(dict(v, frame=60))}, walk)
-    report(f"Mass-Spring-Damper Simulator, {len(walk)} slider moves", moves,
-           "baseline: interact + inline, new figure")
-    for sim in (live, headless):
-        update(sim)(walk[-1])
-    played = time_interleaved({"simulator: compute + redraw": frame(headless),
-                               "simulator: + PNG frame for the browser": frame(live),
-                               "baseline: interact + inline, new figure": baseline}, frames)
-    report(f"Mass-Spring-Damper Simulator, {len(frames)} animation frames", played,
-           "baseline: interact + inline, new figure")
+    benchmark_microsim("Mass-Spring-Damper Simulator", MSDSimulator, slider_walk(MOVES),
+                       lambda sim, v: sim.update(**{n: v[n] for n in ("m", "b", "k")}),
+                       baseline_widget())
 
 
 if __name__ == "__main__":

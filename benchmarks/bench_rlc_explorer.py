@@ -40,7 +40,7 @@ from ctrlmodels.microsims import RLCExplorer  # noqa: E402
 from ctrlmodels.microsims.rlc_explorer import RANGES  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).parent))
-from _common import report, time_interleaved  # noqa: E402
+from _common import benchmark_microsim  # noqa: E402
 
 MOVES = 200
 
@@ -89,31 +89,10 @@ def baseline_widget():
 
 
 def main() -> None:
-    walk = slider_walk(MOVES)
-    explorer = RLCExplorer()
-    explorer.fig.canvas.syncing_data_url = False       # as with a browser connected
-    headless = RLCExplorer()
-    headless.fig.canvas.manager.web_sockets = []       # nobody to send frames to
-    spans = []
-
-    def explorer_move(values):
-        explorer.update(**values)
-        spans.append(explorer.readouts["span"])
-
-    def headless_move(values):
-        headless.update(**values)
-
-    baseline_move = baseline_widget()
-    for values in walk[:3]:                             # warm up every path
-        explorer_move(values)
-        headless_move(values)
-        baseline_move(values)
-    times = time_interleaved({"explorer: compute + redraw": headless_move,
-                              "explorer: + PNG frame for the browser": explorer_move,
-                              "baseline: interact + inline, new figure": baseline_move}, walk)
-    axis_changes = sum(a != b for a, b in zip(spans, spans[1:], strict=False))
-    report(f"RLC explorer, {len(walk)} slider moves ({axis_changes} of them rescaled the "
-           "time axis: full redraw)", times, "baseline: interact + inline, new figure")
+    naive = baseline_widget()
+    benchmark_microsim("RLC Circuit Response Explorer", RLCExplorer, slider_walk(MOVES),
+                       lambda sim, v: sim.update(**v),
+                       lambda v: naive({k: v[k] for k in ("R", "L", "C")}), animated=False)
 
 
 if __name__ == "__main__":
