@@ -201,8 +201,9 @@ def step_of(num, den, timepts) -> np.ndarray:
             return num[0] + num[1] * t
         return num[0] * decay + num[1] / a0 * (1 - decay)
     a1, a0 = den[1], den[2]
-    if a0 <= 0:
-        raise ValueError(f"step_of needs a0 > 0 for a second-order denominator, got {den}")
+    if a0 <= 0 or a1 < 0:
+        raise ValueError(f"step_of needs a stable second-order denominator (a1 >= 0, a0 > 0), "
+                         f"got {den}")
     wn, zeta = math.sqrt(a0), a1 / (2 * math.sqrt(a0))
     y, g = second_order_step(wn, zeta, t), second_order_impulse(wn, zeta, t)
     n2, n1, n0 = num

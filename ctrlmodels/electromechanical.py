@@ -139,7 +139,8 @@ class DCMotor(SecondOrder, LumpedModel):
         """Power flows [W] at armature voltage v_a [V], current i_a [A], speed ω [rad/s].
 
         ``electrical`` v_a·i_a in; ``copper`` Ra·i_a² lost in the winding;
-        ``converted`` e_b·i_a = τ·ω turned into mechanical power; ``friction``
+        ``converted`` τ·ω turned into mechanical power (equal to e_b·i_a when
+        Kt = Ke, as for an ideal motor in SI units); ``friction``
         B·ω² lost in the bearings; ``shaft`` what remains for the load and the
         rotor's kinetic energy.
         """
@@ -321,6 +322,13 @@ class MotorDrivenMass(LumpedModel):
         Mass on the rack [kg], > 0.
     b : float
         Viscous damping of the mass [N·s/m], >= 0.
+
+    Examples
+    --------
+    >>> rig = MotorDrivenMass(Ra=1.0, La=0.5e-3, Kt=0.05, Ke=0.05, J_m=1e-4, B_m=1e-5,
+    ...                       N=10.0, r=0.02, m=2.0, b=5.0)
+    >>> len(rig.tf().den[0][0]) - 1          # third order
+    3
     """
 
     Ra: float = param("ohm")
