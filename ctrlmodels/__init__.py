@@ -12,6 +12,7 @@ from .electrical import (ActiveLowPass, Differentiator, FilteredDifferentiator, 
 from .electromechanical import (FAIR_INDUCTANCE_RATIO, DCMotor, FieldControlledMotor,
                                 InductanceEffect, MotorDrivenMass, SimplifiedDCMotor)
 from .fluid import LiquidTank, TurbulentTank
+from .thermal import ThermalMass
 from .mechanical import (LEVER_CLASSES, GearPair, GearTrain, Lever, MassSpringDamper, Pendulum,
                          RotationalSystem)
 
@@ -27,6 +28,4 @@ __all__ = [
     "LiquidTank", "TurbulentTank", "ThermalMass",
     "ANALOGIES", "analog", "analog_signal",
 ]
-from .thermal import ThermalMass
-
 __version__ = "0.1.0"

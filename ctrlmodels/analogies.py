@@ -80,8 +80,13 @@ def correspondence(source: type, target: type, analogy: str) -> tuple[Correspond
                      f"known pairs: {pairs}")
 
 
-def analog(model: LumpedModel, target: type, analogy: str = "force-voltage") -> LumpedModel:
+def analog(model: LumpedModel, target: type, analogy: str = "force-voltage",
+           **fixed: float) -> LumpedModel:
     """The analog of ``model`` in the class ``target`` under ``analogy``.
+
+    ``fixed`` gives target parameters the mapping does not determine, such as
+    the ambient temperature of a ThermalMass made from a circuit (whose ground
+    stands for the ambient).
 
     Examples
     --------
@@ -95,7 +100,7 @@ def analog(model: LumpedModel, target: type, analogy: str = "force-voltage") -> 
         pairs = [(t, (s, reciprocal)) for s, (t, reciprocal) in pairs]
     values = {new: (_reciprocal(getattr(model, old)) if reciprocal else getattr(model, old))
               for old, (new, reciprocal) in pairs}
-    return target(**values)
+    return target(**values, **fixed)
 
 
 def _reciprocal(x: float) -> float:
@@ -113,12 +118,16 @@ def analog_signal(model_class: type, target: type, signal: str,
     return mapping[signal]
 
 
-def _unit_of(cls: type, name: str, reciprocal: bool = False) -> str:
-    """The unit of a parameter, pretty-printed by pint (``N*s/m`` -> ``N·s/m``)."""
-    import pint
+_UNIT_SYMBOLS = {"ohm": "Ω", "henry": "H", "farad": "F"}
 
-    unit = pint.get_application_registry().Unit(cls.parameters()[name]["unit"])
-    return f"{unit**-1 if reciprocal else unit:~P}"
+
+def _unit_of(cls: type, name: str, reciprocal: bool = False) -> str:
+    """A parameter's declared unit, written for reading: ``N*m*s/rad`` -> ``N·m·s/rad``."""
+    unit = cls.parameters()[name]["unit"]
+    unit = _UNIT_SYMBOLS.get(unit, unit).replace("**2", "²").replace("*", "·")
+    if not reciprocal:
+        return unit
+    return f"1/({unit})" if any(c in unit for c in "/·") else f"1/{unit}"
 
 
 @functools.cache

@@ -9,9 +9,9 @@ import pint
 import pytest
 from numpydoc.docscrape import ClassDoc
 
-from ctrlmodels import electrical, mechanical
+from ctrlmodels import electrical, electromechanical, fluid, mechanical, thermal
 
-MODULES = [electrical, mechanical]
+MODULES = [electrical, mechanical, electromechanical, fluid, thermal]
 
 DOCUMENTED = [pytest.param(cls, id=f"{module.__name__}.{name}")
               for module in MODULES
@@ -32,6 +32,8 @@ def test_models_are_found():
     names = {p.values[0].__name__ for p in DOCUMENTED}
     assert {"RCCircuit", "RLCircuit", "SeriesRLC", "OpAmpPID"} <= names
     assert {"MassSpringDamper", "RotationalSystem", "Pendulum", "GearPair", "Lever"} <= names
+    assert {"DCMotor", "SimplifiedDCMotor", "FieldControlledMotor", "MotorDrivenMass"} <= names
+    assert {"ParallelRC", "ParallelRLC", "LiquidTank", "TurbulentTank", "ThermalMass"} <= names
 
 
 @pytest.mark.parametrize("cls", DOCUMENTED)
@@ -72,7 +74,8 @@ def test_documented_constraint_is_the_declared_rule(cls):
     for name, meta in cls.parameters().items():
         match = CONSTRAINT.search(documented.get(name, ""))
         said = match.group(1) if match else None
-        expected = {"positive": ">", "nonnegative": ">="}.get(meta["rule"])
+        expected = {"positive": ">", "nonnegative": ">=", "positive or open": ">"}.get(
+            meta["rule"])
         if said != expected:
             wrong[name] = (said, meta["rule"])
     assert not wrong, f"{cls.__name__}: documented constraint differs from the rule: {wrong}"

@@ -1,4 +1,4 @@
-"""Parameter checking of every model in ctrlmodels.electrical and ctrlmodels.mechanical.
+"""Parameter checking of every model: electrical, mechanical, electromechanical, fluid, thermal.
 
 The tables are built from ``cls.parameters()`` so that a new field gets the
 whole battery of bad inputs without anyone remembering to add it.  What the
@@ -7,10 +7,17 @@ a circuit field named ``R...`` is a resistance in ohm, ``C...`` a capacitance
 in farad, ``L...`` an inductance in henry; the mechanical symbols repeat
 letters with other meanings (``L`` is the pendulum's length, ``b`` a damping
 or a lever arm), so their units are listed model by model from the chapter's
-tables.  Every value must be > 0, except the resistance of the series RLC
-circuit (R = 0: undamped), the damping and stiffness of the mass-spring-damper
-and of the rotational system (b = 0: undamped, k = 0: no restoring force) and
-the pendulum's pivot damping.
+tables.  The motors' symbols are listed the same way, from the chapter's DC
+motor section (Kt in N·m/A, Ke in V·s/rad) and its motor-driven mass example.
+Every value must be > 0, except the resistance of the series RLC circuit
+(R = 0: undamped), the damping and stiffness of the mass-spring-damper and of
+the rotational system (b = 0: undamped, k = 0: no restoring force), the
+pendulum's pivot damping, and the viscous friction of the motors and of the
+driven mass.  The tanks and the heated body are listed from the chapter's
+fluid and thermal sections: area A in m², the laminar outlet resistance R in
+s/m² (head per unit flow), the turbulent outlet coefficient k_v in m^2.5/s
+(q = k_v sqrt(h)), C_th in J/K, R_th in K/W and the ambient T_amb in K,
+20 °C = 293.15 K when left out.
 """
 
 from __future__ import annotations
@@ -25,14 +32,15 @@ import numpy as np
 import pint
 import pytest
 
-from ctrlmodels import electrical, mechanical
+from ctrlmodels import electrical, electromechanical, fluid, mechanical, thermal
 from ctrlmodels._params import Model
 from ctrlmodels.electrical import Impedance, OpAmpPID, SeriesRLC
+from ctrlmodels.electromechanical import DCMotor
 from ctrlmodels.mechanical import GearTrain, MassSpringDamper, Pendulum, RotationalSystem
 
 ureg = pint.UnitRegistry()
 
-MODULES = [electrical, mechanical]
+MODULES = [electrical, mechanical, electromechanical, fluid, thermal]
 MODEL_CLASSES = [cls for module in MODULES
                  for _, cls in inspect.getmembers(module, inspect.isclass)
                  if issubclass(cls, Model) and cls.__module__ == module.__name__
@@ -57,6 +65,45 @@ MECHANICAL_UNITS = {
     ("Lever", "a"): "m",
     ("Lever", "b"): "m",
 }
+# the chapter's DC motor section and its motor-driven mass example
+ELECTROMECHANICAL_UNITS = {
+    ("DCMotor", "Ra"): "ohm",
+    ("DCMotor", "La"): "henry",
+    ("DCMotor", "Kt"): "N*m/A",
+    ("DCMotor", "Ke"): "V*s/rad",
+    ("DCMotor", "J"): "kg*m**2",
+    ("DCMotor", "B"): "N*m*s/rad",
+    ("SimplifiedDCMotor", "Ra"): "ohm",
+    ("SimplifiedDCMotor", "Kt"): "N*m/A",
+    ("SimplifiedDCMotor", "Ke"): "V*s/rad",
+    ("SimplifiedDCMotor", "J"): "kg*m**2",
+    ("SimplifiedDCMotor", "B"): "N*m*s/rad",
+    ("FieldControlledMotor", "Rf"): "ohm",
+    ("FieldControlledMotor", "Lf"): "henry",
+    ("FieldControlledMotor", "Kf"): "N*m/A",
+    ("FieldControlledMotor", "J"): "kg*m**2",
+    ("FieldControlledMotor", "B"): "N*m*s/rad",
+    ("MotorDrivenMass", "Ra"): "ohm",
+    ("MotorDrivenMass", "La"): "henry",
+    ("MotorDrivenMass", "Kt"): "N*m/A",
+    ("MotorDrivenMass", "Ke"): "V*s/rad",
+    ("MotorDrivenMass", "J_m"): "kg*m**2",
+    ("MotorDrivenMass", "B_m"): "N*m*s/rad",
+    ("MotorDrivenMass", "N"): "dimensionless",
+    ("MotorDrivenMass", "r"): "m",
+    ("MotorDrivenMass", "m"): "kg",
+    ("MotorDrivenMass", "b"): "N*s/m",
+}
+# the chapter's fluid and thermal sections
+FLUID_THERMAL_UNITS = {
+    ("LiquidTank", "A"): "m**2",
+    ("LiquidTank", "R"): "s/m**2",
+    ("TurbulentTank", "A"): "m**2",
+    ("TurbulentTank", "k_v"): "m**2.5/s",
+    ("ThermalMass", "C_th"): "J/K",
+    ("ThermalMass", "R_th"): "K/W",
+    ("ThermalMass", "T_amb"): "K",
+}
 # a quantity in a non-SI spelling of the right unit and its value in SI units
 QUANTITY_BY_UNIT = {
     "ohm": (10 * ureg.kohm, 1e4),
@@ -71,6 +118,14 @@ QUANTITY_BY_UNIT = {
     "m": (25 * ureg.cm, 0.25),
     "m/s**2": (981 * ureg("cm/s**2"), 9.81),
     "dimensionless": (50 * ureg.percent, 0.5),
+    "N*m/A": (20 * ureg("mN*m/A"), 0.02),
+    "V*s/rad": (50 * ureg("mV*s/rad"), 0.05),
+    "m**2": (500 * ureg("cm**2"), 0.05),
+    "s/m**2": (2 * ureg("s/cm**2"), 2e4),
+    "m**2.5/s": (3 * ureg("cm**2.5/s"), 3e-5),
+    "J/K": (2 * ureg("kJ/K"), 2e3),
+    "K/W": (5 * ureg("K/kW"), 5e-3),
+    "K": (300e3 * ureg.mK, 300.0),
 }
 NONNEGATIVE = {
     ("SeriesRLC", "R"),                 # R = 0 gives the undamped RLC circuit
@@ -79,14 +134,29 @@ NONNEGATIVE = {
     ("RotationalSystem", "B"),
     ("RotationalSystem", "K"),
     ("Pendulum", "B"),                  # the chapter's exact equation has no damping
+    ("DCMotor", "B"),                   # frictionless bearings: the speed is Kt/(Kt Ke) per volt
+    ("SimplifiedDCMotor", "B"),
+    ("FieldControlledMotor", "B"),      # B = 0: the speed integrates the field torque
+    ("MotorDrivenMass", "B_m"),
+    ("MotorDrivenMass", "b"),
 }
+# inf leaves the element out: the parallel RLC circuit without its resistor is the
+# undamped LC tank, the force-current analog of b = 0
+OPEN = {("ParallelRLC", "R")}
 # parameters that may be left out, and their values then: no pivot damping, standard gravity
-DEFAULTS = {("Pendulum", "B"): 0.0, ("Pendulum", "g"): 9.81}
+DEFAULTS = {("Pendulum", "B"): 0.0, ("Pendulum", "g"): 9.81, ("ThermalMass", "T_amb"): 293.15}
+# valid_kwargs' ambient of 1 K is legal but implausible; that warning is tested in
+# test_fluid_thermal.py
+pytestmark = pytest.mark.filterwarnings("ignore:T_amb = .* colder than any room:UserWarning")
 
 
 def expected_unit(cls, name: str) -> str:
     if (cls.__name__, name) in MECHANICAL_UNITS:
         return MECHANICAL_UNITS[(cls.__name__, name)]
+    if (cls.__name__, name) in ELECTROMECHANICAL_UNITS:
+        return ELECTROMECHANICAL_UNITS[(cls.__name__, name)]
+    if (cls.__name__, name) in FLUID_THERMAL_UNITS:
+        return FLUID_THERMAL_UNITS[(cls.__name__, name)]
     return UNIT_BY_LETTER[name[0]]
 
 
@@ -103,6 +173,8 @@ def wrong_dimension(cls, name: str):
 
 
 def expected_rule(cls, name: str) -> str:
+    if (cls.__name__, name) in OPEN:
+        return "> 0 (inf: the element is left out)"
     return ">= 0" if (cls.__name__, name) in NONNEGATIVE else "> 0"
 
 
@@ -131,13 +203,27 @@ def test_every_public_model_of_the_chapter_is_checked():
     names = {cls.__name__ for cls in MODEL_CLASSES}
     assert names == {"RCCircuit", "RLCircuit", "SeriesRLC", "InvertingAmplifier", "Integrator",
                      "Differentiator", "FilteredDifferentiator", "ActiveLowPass", "OpAmpPID",
-                     "MassSpringDamper", "RotationalSystem", "Pendulum", "GearPair", "Lever"}
+                     "MassSpringDamper", "RotationalSystem", "Pendulum", "GearPair", "Lever",
+                     "DCMotor", "SimplifiedDCMotor", "FieldControlledMotor", "MotorDrivenMass",
+                     "ParallelRC", "ParallelRLC", "LiquidTank", "TurbulentTank", "ThermalMass"}
 
 
 def test_every_mechanical_field_has_an_expected_unit():
     mechanical_fields = {(cls.__name__, name) for cls in MODEL_CLASSES
                          if cls.__module__ == mechanical.__name__ for name in cls.parameters()}
     assert mechanical_fields == set(MECHANICAL_UNITS)
+
+
+def test_every_electromechanical_field_has_an_expected_unit():
+    motor_fields = {(cls.__name__, name) for cls in MODEL_CLASSES
+                    if cls.__module__ == electromechanical.__name__ for name in cls.parameters()}
+    assert motor_fields == set(ELECTROMECHANICAL_UNITS)
+
+
+def test_every_fluid_and_thermal_field_has_an_expected_unit():
+    fields = {(cls.__name__, name) for cls in MODEL_CLASSES
+              if cls.__module__ in (fluid.__name__, thermal.__name__) for name in cls.parameters()}
+    assert fields == set(FLUID_THERMAL_UNITS)
 
 
 @pytest.mark.parametrize(("cls", "name"), FIELDS)
@@ -148,6 +234,7 @@ def test_declared_unit_is_the_si_unit_of_the_symbol(cls, name):
 @pytest.mark.parametrize(("cls", "name"), FIELDS)
 def test_declared_rule(cls, name):
     rule = "nonnegative" if (cls.__name__, name) in NONNEGATIVE else "positive"
+    rule = "positive or open" if (cls.__name__, name) in OPEN else rule
     assert cls.parameters()[name]["rule"] == rule
 
 
@@ -167,16 +254,27 @@ def test_zero_is_refused_unless_nonnegative(cls, name):
     if (cls.__name__, name) in NONNEGATIVE:
         assert getattr(build(cls, name, 0), name) == 0.0
     else:
-        with pytest.raises(ValueError, match=rf"{name} must be > 0 \[{unit_pattern(cls, name)}\], "
-                                             r"got 0\.0"):
+        rule, unit = re.escape(expected_rule(cls, name)), unit_pattern(cls, name)
+        with pytest.raises(ValueError, match=rf"{name} must be {rule} \[{unit}\], got 0\.0"):
             build(cls, name, 0)
 
 
-@pytest.mark.parametrize(("cls", "name", "value"), with_values([math.nan, math.inf, -math.inf]))
+NON_FINITE = [p for p in with_values([math.nan, math.inf, -math.inf])
+              if not ((p.values[0].__name__, p.values[1]) in OPEN and p.values[2] == math.inf)]
+
+
+@pytest.mark.parametrize(("cls", "name", "value"), NON_FINITE)
 def test_non_finite_value_is_refused(cls, name, value):
     message = rf"{name} must be finite \[{unit_pattern(cls, name)}\], got {re.escape(repr(value))}"
     with pytest.raises(ValueError, match=message):
         build(cls, name, value)
+
+
+@pytest.mark.parametrize(("cls", "name"), [pytest.param(c, n, id=f"{c.__name__}.{n}")
+                                          for c in MODEL_CLASSES for n in c.parameters()
+                                          if (c.__name__, n) in OPEN])
+def test_infinity_leaves_an_open_element_out(cls, name):
+    assert getattr(build(cls, name, math.inf), name) == math.inf
 
 
 BAD_TYPES = [1 + 0j, 2j, True, False, "1", None, np.array([1.0]), np.array(1.0),
@@ -240,6 +338,21 @@ def test_pint_quantity_in_si_base_spelling_of_mechanical_units():
     assert (rot.J, rot.B, rot.K) == pytest.approx((1.0, 3.0, 2.0), rel=1e-12, abs=0)
 
 
+def test_pint_quantity_in_the_other_spelling_of_the_motor_constants():
+    # in SI units 1 N·m/A = 1 V·s/rad (the chapter: Kt = Ke for an ideal motor in
+    # consistent units), 1 Ω = 1 V/A and 1 H = 1 V·s/A
+    motor = DCMotor(Ra=2 * ureg("V/A"), La=3 * ureg("mV*s/A"), Kt=0.05 * ureg("V*s/rad"),
+                    Ke=0.05 * ureg("N*m/A"), J=1e-4 * ureg("kg*m**2"), B=0.0 * ureg("N*m*s/rad"))
+    assert (motor.Ra, motor.La, motor.Kt, motor.Ke) == pytest.approx((2.0, 3e-3, 0.05, 0.05),
+                                                                     rel=1e-12, abs=0)
+
+
+def test_motor_constant_per_hertz_is_refused():
+    # V/Hz is V·s per cycle: pint would read it as V·s/rad, 2π too small
+    with pytest.raises(ValueError, match=r"Ke is in \[V\*s/rad\], got 0\.3 volt / hertz"):
+        DCMotor(Ra=1.0, La=1e-3, Kt=0.05, Ke=0.3 * ureg("V/Hz"), J=1e-4, B=0.0)
+
+
 # ---------------------------------------------------------------- construction rules
 
 
@@ -264,7 +377,8 @@ def test_missing_parameter_is_refused(cls, name):
 
 
 @pytest.mark.parametrize(("cls", "name", "default"),
-                         [pytest.param(getattr(mechanical, c), n, v, id=f"{c}.{n}")
+                         [pytest.param(next(cls for cls in MODEL_CLASSES if cls.__name__ == c),
+                                       n, v, id=f"{c}.{n}")
                           for (c, n), v in DEFAULTS.items()])
 def test_missing_parameter_with_a_default_takes_it(cls, name, default):
     kwargs = valid_kwargs(cls)
