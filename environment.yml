@@ -25,4 +25,6 @@ dependencies:
   - pip
   - pip:
       - --no-deps
+      # from PyPI (it has no dependencies): the self-check quizzes of ctrlmodels.exercises
+      - jupyterquiz>=2.9,<3
       - -e .

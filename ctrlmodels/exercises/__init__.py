@@ -1,0 +1,27 @@
+"""Self-check exercises for the chapter notebooks, with feedback that helps.
+
+A student gets the set of a notebook and checks answers where they are written::
+
+    from ctrlmodels.exercises import exercise_set
+    exercises = exercise_set("12-self-check")
+    exercises["tau"]                 # shows the question and how to answer
+    exercises["tau"].check("1 ms")   # ✅ or ❌ with a diagnosis
+    exercises.quiz()                 # the same questions as a quiz that needs no kernel
+
+Answers are checked by :class:`Numeric` (a number with its unit, a
+tolerance, and diagnoses of powers of ten, unit slips, signs and named wrong
+formulas), :class:`Symbolic` (equivalence with sympy) or :class:`Choice`.
+Every key is computed by the ctrlmodels models.  Importing this package
+builds nothing: a set is made on its first :func:`exercise_set` call, and
+pint and jupyterquiz are loaded only when needed.
+"""
+
+from .catalog import SET_KEYS, all_sets, exercise_set
+from .choice import Choice
+from .exercise import Exercise, ExerciseSet
+from .feedback import Feedback
+from .numeric import Numeric
+from .symbolic import Symbolic
+
+__all__ = ["Feedback", "Numeric", "Symbolic", "Choice", "Exercise", "ExerciseSet",
+           "exercise_set", "all_sets", "SET_KEYS"]

@@ -1,0 +1,272 @@
+"""An exercise (prompt, check, points, hint) and a set of them for one notebook."""
+
+from __future__ import annotations
+
+import collections
+import copy
+import html
+import random
+import re
+from collections.abc import Iterable, Iterator
+
+from .choice import Choice
+from .feedback import Feedback
+from .numeric import Numeric
+from .symbolic import Symbolic
+
+_KEY = re.compile(r"[A-Za-z][A-Za-z0-9_-]*")
+_QUIZZES_SHOWN = collections.Counter()      # per set key, so every quiz on a page has its own id
+CHECKS = (Numeric, Symbolic, Choice)
+
+
+def markdown_to_html(text: str) -> str:
+    """The little markdown a prompt uses (paragraphs, ``**bold**``, ``*em*``, `` `code` ``,
+    ``$math$``) as HTML for a jupyterquiz question, which MathJax typesets on the page."""
+    parts = re.split(r"(\$\$.+?\$\$|\$.+?\$)", text, flags=re.S)
+    out = []
+    for i, part in enumerate(parts):
+        if i % 2:                                   # math: left for MathJax, only escaped
+            out.append(html.escape(part, quote=False))
+            continue
+        part = html.escape(part, quote=False)
+        part = re.sub(r"`([^`]+)`", r"<code>\1</code>", part)
+        part = re.sub(r"\*\*(.+?)\*\*", r"<b>\1</b>", part)
+        part = re.sub(r"(?<![\w*])\*(?!\s)(.+?)(?<!\s)\*(?![\w*])", r"<i>\1</i>", part)
+        out.append(part)
+    paragraphs = re.split(r"\n\s*\n", "".join(out).strip())
+    return "<br><br>".join(p.replace("\n", " ") for p in paragraphs)
+
+
+class Exercise:
+    """One self-check question: a prompt, the check of its answer, points and a hint.
+
+    Parameters
+    ----------
+    key : str
+        Name of the exercise within its set, e.g. ``"tau"`` [-].
+    prompt : str
+        The question, markdown with ``$...$`` math [-].
+    check : Numeric, Symbolic or Choice
+        How an answer is checked; ``exercise.checker`` afterwards [-].
+    points : float
+        Points the exercise is worth [points], > 0.
+    hint : str
+        A hint shown on request and after a wrong answer, markdown [-].
+
+    Notes
+    -----
+    ``exercise.check(answer)`` is what a student calls.  ``exercise.key`` names
+    the exercise; the expected answer is ``exercise.answer_key``
+    (``exercise.checker.key``).
+
+    Examples
+    --------
+    >>> ex = Exercise("tau", "The time constant of ...?", Numeric(1.0, "ms"))
+    >>> ex.check("1 ms").points, ex.check("1 s").points
+    (1.0, 0.0)
+    """
+
+    __slots__ = ("key", "prompt", "checker", "points", "hint", "_quiz")
+
+    def __init__(self, key: str, prompt: str, check: Numeric | Symbolic | Choice,
+                 points: float = 1, hint: str = ""):
+        if not isinstance(key, str) or not _KEY.fullmatch(key):
+            raise ValueError(f"key must be a name such as 'tau' (letters, digits, _ and -), "
+                             f"got {key!r}")
+        if not isinstance(prompt, str) or not prompt.strip():
+            raise ValueError(f"prompt must be a non-empty str, got {prompt!r}")
+        if not isinstance(check, CHECKS):
+            raise TypeError(f"check must be a Numeric, Symbolic or Choice, got {check!r}")
+        if isinstance(points, bool) or not isinstance(points, (int, float)) or not points > 0:
+            raise ValueError(f"points must be > 0 [points], got {points!r}")
+        if not isinstance(hint, str):
+            raise TypeError(f"hint must be a str, got {hint!r}")
+        for name, value in (("key", key), ("prompt", prompt.strip()), ("checker", check),
+                            ("points", float(points)), ("hint", hint.strip()), ("_quiz", None)):
+            object.__setattr__(self, name, value)
+
+    def __setattr__(self, name, value):
+        raise AttributeError(f"an Exercise cannot be changed (tried to set {name})")
+
+    def __repr__(self) -> str:
+        return (f"Exercise(key={self.key!r}, check={type(self.checker).__name__}, "
+                f"points={self.points:g})")
+
+    def __eq__(self, other) -> bool:
+        if not isinstance(other, Exercise):
+            return NotImplemented
+        return all(getattr(self, n) == getattr(other, n) for n in self.__slots__[:5])
+
+    __hash__ = None
+
+    @property
+    def answer_key(self):
+        """The expected answer: a float in the check's unit, a sympy expression or an option."""
+        return self.checker.key
+
+    @property
+    def max_points(self) -> float:
+        """Points the exercise is worth [points]."""
+        return self.points
+
+    def check(self, answer) -> Feedback:
+        """Check a student's ``answer``; never raises.
+
+        Returns
+        -------
+        Feedback
+            Points out of ``self.points`` [points]; a wrong answer carries the hint.
+        """
+        try:
+            feedback = self.checker.check(answer)
+        except Exception as exc:       # a check must never take a notebook down
+            feedback = Feedback.wrong(f"Could not check this answer ({type(exc).__name__}).")
+        feedback = feedback.scaled(self.points)
+        if not feedback.correct and self.hint:
+            feedback = Feedback(False, f"{feedback.message} *Hint:* {self.hint}",
+                                feedback.points, feedback.max_points)
+        return feedback
+
+    def _repr_markdown_(self) -> str:
+        points = f"{self.points:g} point" + ("" if self.points == 1 else "s")
+        parts = [f"**{self.key}** ({points}). {self.prompt}"]
+        if isinstance(self.checker, Choice):
+            parts.append("\n".join(f"- {line}" for line in self.checker.lettered()))
+        parts.append(f"*To answer*, call `.check(...)` on this exercise with "
+                     f"{self.checker.answer_format}.")
+        if self.hint:
+            parts.append(f"<details><summary>Hint</summary>\n\n{self.hint}\n\n</details>")
+        return "\n\n".join(parts)
+
+    def to_quiz(self) -> dict:
+        """The exercise as one jupyterquiz question (a dict of its JSON format).
+
+        Texts are HTML (jupyterquiz sets them as ``innerHTML``), with ``$...$``
+        math left for MathJax.  Built once; each call returns a fresh copy.
+        """
+        if self._quiz is None:
+            question = self.checker.to_quiz()
+            text = markdown_to_html(self.prompt)
+            if isinstance(self.checker, Numeric):
+                text += f"<br><br>(Answer in {html.escape(self.checker.unit)}.)" \
+                    if self.checker.unit else "<br><br>(A pure number.)"
+            elif isinstance(self.checker, Symbolic):
+                text += "<br><br>(On this page: pick the expression that is right.)"
+            question["question"] = text
+            for answer in question["answers"]:
+                for field in ("answer", "feedback"):
+                    if field in answer:
+                        answer[field] = html.escape(answer[field], quote=False)
+            object.__setattr__(self, "_quiz", question)
+        return copy.deepcopy(self._quiz)
+
+
+class ExerciseSet:
+    """The self-check exercises of one notebook.
+
+    Parameters
+    ----------
+    key : str
+        The notebook's key, e.g. ``"01-first-order-circuits"`` [-].
+    title : str
+        Title shown above the exercises [-].
+    exercises : iterable of Exercise
+        The exercises, with distinct keys [-], at least one.
+
+    Examples
+    --------
+    >>> exercises = ExerciseSet("demo", "Demo", [Exercise("tau", "τ?", Numeric(1.0, "ms"))])
+    >>> exercises["tau"].check("1 ms").correct, exercises.max_points, len(exercises)
+    (True, 1.0, 1)
+    """
+
+    __slots__ = ("key", "title", "_exercises")
+
+    def __init__(self, key: str, title: str, exercises: Iterable[Exercise]):
+        exercises = tuple(exercises)
+        if not exercises or not all(isinstance(e, Exercise) for e in exercises):
+            raise TypeError("exercises must be a non-empty sequence of Exercise")
+        keys = [e.key for e in exercises]
+        if len(set(keys)) != len(keys):
+            raise ValueError(f"exercise keys must differ, got {keys}")
+        object.__setattr__(self, "key", str(key))
+        object.__setattr__(self, "title", str(title))
+        object.__setattr__(self, "_exercises", exercises)
+
+    def __setattr__(self, name, value):
+        raise AttributeError(f"an ExerciseSet cannot be changed (tried to set {name})")
+
+    def __repr__(self) -> str:
+        return f"ExerciseSet({self.key!r}, {len(self)} exercises: {', '.join(self.keys())})"
+
+    def __len__(self) -> int:
+        return len(self._exercises)
+
+    def __iter__(self) -> Iterator[Exercise]:
+        return iter(self._exercises)
+
+    def __contains__(self, key) -> bool:
+        return key in self.keys()
+
+    def __getitem__(self, key: str | int) -> Exercise:
+        """The exercise named ``key``, or the one at position ``key``."""
+        if isinstance(key, int) and not isinstance(key, bool):
+            return self._exercises[key]
+        for exercise in self._exercises:
+            if exercise.key == key:
+                return exercise
+        raise KeyError(f"no exercise {key!r} in {self.key}; it has {', '.join(self.keys())}")
+
+    def keys(self) -> list[str]:
+        """The exercise keys, in order."""
+        return [e.key for e in self._exercises]
+
+    @property
+    def max_points(self) -> float:
+        """Points the whole set is worth [points]."""
+        return sum(e.points for e in self._exercises)
+
+    def check(self, key: str, answer) -> Feedback:
+        """``self[key].check(answer)``."""
+        return self[key].check(answer)
+
+    def to_quiz(self) -> list[dict]:
+        """All exercises as jupyterquiz questions, in order."""
+        return [e.to_quiz() for e in self._exercises]
+
+    def quiz(self, **options) -> None:
+        """Show the exercises as an interactive quiz that needs no kernel.
+
+        jupyterquiz's ``display_quiz`` emits the questions, its JavaScript and
+        its styles as the cell's output (an HTML and a JavaScript output, the
+        questions embedded), so the quiz keeps working where the stored
+        notebook is rendered as HTML (the Jupyter Book site).  Keyword
+        ``options`` go to ``display_quiz`` (``shuffle_answers`` is True unless
+        given).
+
+        jupyterquiz names the quiz's element with random letters; they are
+        drawn here from a generator seeded by the set's key and how many of its
+        quizzes this process has shown, so a notebook run top to bottom stores
+        the same output every time (nbval compares it) while two quizzes on one
+        page still differ.  The caller's ``random`` state is left as it was.
+        """
+        from jupyterquiz import display_quiz
+
+        options.setdefault("shuffle_answers", True)
+        questions = self.to_quiz()
+        _QUIZZES_SHOWN[self.key] += 1
+        state = random.getstate()
+        random.seed(f"ctrlmodels.exercises {self.key} {_QUIZZES_SHOWN[self.key]}")
+        try:
+            display_quiz(questions, **options)
+        finally:
+            random.setstate(state)
+
+    def _repr_markdown_(self) -> str:
+        lines = [f"### {self.title}",
+                 f"{len(self)} exercises, {self.max_points:g} points. Check an answer with "
+                 f"`exercise_set(\"{self.key}\")[\"{self[0].key}\"].check(answer)` (the name "
+                 "in bold picks the exercise)."]
+        lines += [f"{i}. " + e._repr_markdown_().replace("\n", "\n   ")
+                  for i, e in enumerate(self._exercises, start=1)]
+        return "\n\n".join(lines)

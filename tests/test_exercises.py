@@ -1,0 +1,654 @@
+"""The self-check exercises: every key accepted in every form, wrong answers told why.
+
+The chapter's five self-check questions are pinned to numbers worked by hand
+in this file, not to the models.  The quizzes are run the way a reader of the
+website meets them: a notebook cell calls ``.quiz()`` in a real kernel, and
+the stored outputs (the HTML and the JavaScript, nothing else) are run in
+node against a small stand-in for the browser's DOM.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+import pint
+import pytest
+import sympy
+
+from ctrlmodels.exercises import (SET_KEYS, Choice, Exercise, ExerciseSet, Feedback, Numeric,
+                                  Symbolic, all_sets, exercise_set)
+
+ureg = pint.UnitRegistry()
+SECTION_KEYS = [key for key in SET_KEYS if key != "12-self-check"]
+EXERCISES = [pytest.param(s.key, e.key, id=f"{s.key}/{e.key}") for s in all_sets() for e in s]
+NUMERIC = [p for p in EXERCISES if isinstance(exercise_set(p.values[0])[p.values[1]].checker,
+                                              Numeric)]
+SYMBOLIC = [p for p in EXERCISES if isinstance(exercise_set(p.values[0])[p.values[1]].checker,
+                                               Symbolic)]
+CHOICE = [p for p in EXERCISES if isinstance(exercise_set(p.values[0])[p.values[1]].checker,
+                                             Choice)]
+
+
+def exercise(set_key: str, key: str) -> Exercise:
+    return exercise_set(set_key)[key]
+
+
+def pint_unit(unit: str) -> str:
+    """The chapter's typography spelled for pint (as a student would type it)."""
+    for glyph, spelling in {"·": "*", "²": "**2", "Ω": "ohm", "°C": "degC", "°": "deg"}.items():
+        unit = unit.replace(glyph, spelling)
+    return unit
+
+
+# --------------------------------------------------------------------------- the catalogue
+
+
+def test_every_notebook_has_a_set_in_reading_order():
+    assert SET_KEYS == ("01-first-order-circuits", "02-series-rlc", "03-op-amp-circuits",
+                        "04-mass-spring-damper", "05-rotational-systems",
+                        "06-pendulum-linearization", "07-gears-and-levers", "08-dc-motors",
+                        "09-modeling-procedure", "10-fluid-thermal", "11-analogous-systems",
+                        "12-self-check")
+    assert [s.key for s in all_sets()] == list(SET_KEYS)
+
+
+@pytest.mark.parametrize("key", SECTION_KEYS)
+def test_section_sets_mix_three_to_five_numeric_symbolic_and_conceptual(key):
+    s = exercise_set(key)
+    assert 3 <= len(s) <= 5
+    assert {type(e.checker) for e in s} == {Numeric, Symbolic, Choice}
+
+
+def test_unknown_set_is_refused_with_the_list():
+    with pytest.raises(KeyError, match="02-series-rlc"):
+        exercise_set("13-control-design")
+
+
+def test_set_found_by_notebook_file_name():
+    assert exercise_set("notebooks/02-series-rlc.ipynb") is exercise_set("02-series-rlc")
+
+
+def test_set_lookup_by_key_and_position_and_points():
+    s = exercise_set("12-self-check")
+    assert s["tau"] is s[0] and "tau" in s and list(s)[0] is s[0]
+    assert s.max_points == sum(e.points for e in s) == len(s)
+    with pytest.raises(KeyError, match="tau"):
+        s["no-such-exercise"]
+
+
+def test_importing_the_package_builds_nothing_and_loads_no_display_libraries():
+    code = ("import sys, time, ctrlmodels\n"
+            "before = set(sys.modules); start = time.perf_counter()\n"
+            "import ctrlmodels.exercises as ex\n"
+            "elapsed = time.perf_counter() - start\n"
+            "new = {m.split('.')[0] for m in set(sys.modules) - before}\n"
+            "print(sorted(new & {'pint', 'jupyterquiz', 'ipywidgets', 'matplotlib', 'IPython'}),"
+            " ex.catalog.exercise_set.cache_info().currsize, elapsed)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout.split()
+    assert out[:2] == ["[]", "0"]
+    assert float(out[2]) < 0.5          # seconds on top of ctrlmodels itself
+
+
+# --------------------------------------------------------------------------- the key, in every form
+
+
+def numeric_forms(ex: Exercise) -> list:
+    check = ex.checker
+    key, unit = check.key, pint_unit(check.unit)
+    forms = [key, repr(key), f"  {key!r}  "]
+    if unit:
+        quantity = ureg.Quantity(key, unit)
+        base = quantity.to_base_units()
+        forms += [quantity, f"{key!r} {unit}", f"{key!r}{unit}", f"{base.magnitude!r} {base.units}"]
+    else:
+        forms += [ureg.Quantity(key, ""), f"{100 * key!r} %"]
+    return forms
+
+
+@pytest.mark.parametrize(("set_key", "key"), NUMERIC)
+def test_numeric_key_accepted_as_number_quantity_and_string(set_key, key):
+    ex = exercise(set_key, key)
+    for form in numeric_forms(ex):
+        feedback = ex.check(form)
+        assert feedback.correct, (form, feedback.message)
+        assert feedback.points == ex.points == feedback.max_points
+
+
+@pytest.mark.parametrize(("set_key", "key"), NUMERIC)
+def test_numeric_key_accepted_just_inside_the_tolerance_and_not_outside(set_key, key):
+    ex = exercise(set_key, key)
+    rtol = ex.checker.rtol
+    assert ex.check(ex.answer_key * (1 + 0.9 * rtol))
+    assert not ex.check(ex.answer_key * (1 + 1.5 * rtol))
+
+
+def symbolic_forms(ex: Exercise) -> list:
+    key = ex.checker.key
+    s = ex.checker.symbols["s"]
+    num, den = sympy.fraction(sympy.cancel(key))
+    lead = sympy.Poly(den, s).LC()
+    monic = f"({sympy.sstr(sympy.expand(num / lead))})/({sympy.sstr(sympy.expand(den / lead))})"
+    typed = sympy.sstr(key).replace("**", "^").replace("*", " ")
+    return [key, sympy.sstr(key), monic, sympy.sstr(sympy.factor(key)), typed,
+            f"G(s) = {sympy.sstr(key)}"]
+
+
+@pytest.mark.parametrize(("set_key", "key"), SYMBOLIC)
+def test_symbolic_key_accepted_as_expression_and_rearranged_strings(set_key, key):
+    ex = exercise(set_key, key)
+    for form in symbolic_forms(ex):
+        feedback = ex.check(form)
+        assert feedback.correct, (form, feedback.message)
+
+
+def test_rc_transfer_function_accepted_in_the_forms_students_write():
+    ex = exercise("01-first-order-circuits", "tf")
+    for form in ("1/(1 + R*C*s)", "(1/(R*C))/(s + 1/(R*C))", "1/(R C s + 1)",
+                 "1/(s*R*C + 1.0)", "(R*C)^-1/(s + 1/(R*C))", "1 / (R·C·s + 1)"):
+        assert ex.check(form), form
+
+
+def test_symbolic_key_accepted_with_plain_symbols_of_the_same_names():
+    ex = exercise("01-first-order-circuits", "tf")
+    R, C, s = sympy.symbols("R C s")          # no assumptions: matched by name
+    assert ex.check(1 / (R * C * s + 1))
+
+
+@pytest.mark.parametrize(("set_key", "key"), CHOICE)
+def test_choice_key_accepted_as_text_letter_and_index(set_key, key):
+    ex = exercise(set_key, key)
+    check = ex.checker
+    index = check.options.index(check.key)
+    letter = "ABCDEFGH"[index]
+    for form in (check.key, check.key.upper(), f"  {check.key}. ", letter, letter.lower(),
+                 f"({letter.lower()})", index):
+        assert ex.check(form), form
+
+
+# --------------------------------------------------------------------------- wrong answers
+
+
+@pytest.mark.parametrize(("set_key", "key"), NUMERIC)
+def test_numeric_wrong_answer_rejected_with_a_message(set_key, key):
+    ex = exercise(set_key, key)
+    feedback = ex.check(ex.answer_key * 1.37)
+    assert not feedback and feedback.points == 0 and feedback.message
+
+
+@pytest.mark.parametrize(("set_key", "key"), NUMERIC)
+def test_numeric_named_alternatives_are_wrong_and_named(set_key, key):
+    check = exercise(set_key, key).checker
+    for name, value in check.alternatives.items():
+        feedback = check.check(value)
+        assert not feedback
+        formula = re.sub(r" \([^()]*\)$", "", name)        # "formula (comment)"
+        assert f"that is what {formula} gives" in feedback.message
+
+
+@pytest.mark.parametrize(("set_key", "key"), SYMBOLIC)
+def test_symbolic_wrong_answers_rejected(set_key, key):
+    ex = exercise(set_key, key)
+    s = ex.checker.symbols["s"]
+    for wrong in (ex.answer_key + 1, ex.answer_key * s, 1 / ex.answer_key, -ex.answer_key):
+        feedback = ex.check(sympy.sstr(wrong))
+        assert not feedback, wrong
+        assert feedback.message
+    for name, value in ex.checker.alternatives.items():
+        feedback = ex.checker.check(sympy.sstr(value))
+        assert not feedback and name in feedback.message
+
+
+@pytest.mark.parametrize(("set_key", "key"), CHOICE)
+def test_choice_wrong_options_rejected_with_their_explanation(set_key, key):
+    check = exercise(set_key, key).checker
+    for option in check.options:
+        if option == check.key:
+            continue
+        feedback = check.check(option)
+        assert not feedback
+        assert check.explanations.get(option, "that is not the answer") in feedback.message
+
+
+GARBAGE = [None, ..., [1, 2], (1,), {"a": 1}, set(), "", "   ", "banana", "1 banana", "1,5",
+           b"1 ms", object(), float("nan"), float("inf"), 1j, True, "__import__('os')",
+           "1e999", "10**10**10 s", "(" * 300, "x" * 5000, sympy.Symbol("zz"),
+           sympy.Eq(sympy.Symbol("a"), 1)]
+
+
+@pytest.mark.parametrize(("set_key", "key"), EXERCISES)
+def test_garbage_gets_feedback_never_an_exception(set_key, key):
+    ex = exercise(set_key, key)
+    for garbage in GARBAGE:
+        start = time.perf_counter()
+        feedback = ex.check(garbage)
+        assert isinstance(feedback, Feedback)
+        assert not feedback.correct, garbage
+        assert feedback.message and feedback.points == 0
+        assert time.perf_counter() - start < 2
+
+
+def test_an_answer_whose_conversion_raises_gets_feedback():
+    class Hostile:
+        def __float__(self):
+            raise RuntimeError("boom")
+
+        def __str__(self):
+            raise RuntimeError("boom")
+
+    for s in all_sets():
+        for ex in s:
+            assert not ex.check(Hostile())
+
+
+# --------------------------------------------------------------------------- the promised feedback
+
+
+def test_power_of_ten_is_named_with_the_prefix():
+    tau = exercise("12-self-check", "tau")                  # asked in ms
+    message = tau.check(0.001).message                      # the value in s
+    assert "off by a factor 10^-3 — check your units/prefixes" in message
+    assert "the value in s" in message
+    assert "10^3" in tau.check("1 s").message
+
+
+def test_rad_per_second_against_hertz():
+    wn = exercise("12-self-check", "wn")                    # 5 rad/s
+    assert "Hz" in wn.check(5 / (2 * math.pi)).message
+    assert "2π" in wn.check(5 / (2 * math.pi)).message
+    assert "2π" in wn.check(ureg.Quantity(5, "Hz")).message  # pint alone would read 5 rad/s
+    assert wn.check("0.7958 Hz")                            # f_n in Hz is the same frequency
+    assert wn.check(ureg.Quantity(47.75, "rpm"))
+
+
+def test_degrees_against_radians():
+    validity = exercise("06-pendulum-linearization", "validity")     # asked in degrees
+    in_radians = ureg.Quantity(validity.answer_key, "deg").to("rad").magnitude
+    assert "radians" in validity.check(in_radians).message
+    assert validity.check(f"{in_radians} rad")
+
+
+def test_named_wrong_formula():
+    zeta = exercise("12-self-check", "zeta")
+    # ζ = b/(2km) = 4/(2·50·2) = 0.02
+    assert "that is what ζ = b/(2km) gives" in zeta.check(0.02).message
+
+
+def test_sign_error():
+    assert "wrong sign" in exercise("12-self-check", "pole").check(1000).message
+    assert "wrong sign" in exercise("03-op-amp-circuits", "amp_gain").check(4.7).message
+
+
+def test_wrong_dimension_is_explained_and_the_reciprocal_spotted():
+    message = exercise("12-self-check", "tau").check("1000 1/s").message
+    assert "dimension" in message and "reciprocal" in message
+
+
+def test_symbolic_feedback():
+    tf = exercise("01-first-order-circuits", "tf")
+    assert "reciprocal" in tf.check("R*C*s + 1").message
+    assert "wrong sign" in tf.check("-1/(R*C*s + 1)").message
+    assert "missing a factor of 1/2" in tf.check("2/(R*C*s + 1)").message
+    assert "missing a factor of R" in tf.check("1/(R*(R*C*s + 1))").message
+    assert "denominator (poles) differ" in tf.check("1/(R*s + 1)").message
+    assert "contains symbols that do not belong: x" in tf.check("1/(x*s + 1)").message
+    assert "contains symbols that do not belong: x" in tf.check(
+        1 / (sympy.Symbol("x") * sympy.Symbol("s") + 1)).message
+    assert "R*C*s" in tf.check("1/(RCs + 1)").message      # the product spelled out
+    assert "V_R/V_in" in tf.check("R*C*s/(R*C*s + 1)").message
+
+
+def test_choice_feedback_explains_the_chosen_option():
+    spring = exercise("12-self-check", "spring_analog")
+    assert "mass" in spring.check("inductor").message
+    assert "damper" in spring.check("A").message
+
+
+def test_wrong_answer_carries_the_hint_and_points_scale():
+    ex = Exercise("tau", "τ?", Numeric(1.0, "ms"), points=2, hint="τ = RC.")
+    assert ex.check("1 ms").points == 2 and ex.check("1 ms").max_points == 2
+    wrong = ex.check("2 ms")
+    assert wrong.points == 0 and wrong.max_points == 2 and "τ = RC." in wrong.message
+
+
+def test_feedback_renders_and_is_truthy():
+    right, wrong = exercise("12-self-check", "tau").check("1 ms"), exercise(
+        "12-self-check", "tau").check("2 ms")
+    assert bool(right) and not bool(wrong)
+    assert right._repr_markdown_().startswith("✅") and wrong._repr_markdown_().startswith("❌")
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        right.correct = False
+
+
+def test_exercise_markdown_says_how_to_answer():
+    for s in all_sets():
+        assert s.title in s._repr_markdown_()
+        for ex in s:
+            text = ex._repr_markdown_()
+            assert ex.prompt in text and ".check(" in text
+            if isinstance(ex.checker, Choice):
+                assert f"A. {ex.checker.options[0]}" in text
+
+
+# --------------------------------------------------------------------------- unsafe input
+
+
+UNSAFE = ["__import__('os').system('touch {marker}')",
+          "exec(\"open('{marker}', 'w')\")",
+          "open('{marker}', 'w')",
+          "().__class__.__bases__[0].__subclasses__()",
+          "s.__class__", "lambda: 0", "R if R else C", "[R for R in C]", "R; C", "R\nimport os",
+          "9**9**9**9", "s**999999999", "2**(2**(2**10))", "R@C", "'{marker}'", "R.C"]
+
+
+@pytest.mark.parametrize("text", UNSAFE)
+def test_unsafe_symbolic_strings_are_refused_and_do_nothing(text, tmp_path):
+    marker = tmp_path / "pwned"
+    tf = exercise("01-first-order-circuits", "tf")
+    start = time.perf_counter()
+    feedback = tf.check(text.format(marker=marker))
+    assert isinstance(feedback, Feedback) and not feedback
+    assert time.perf_counter() - start < 2
+    assert not marker.exists()
+
+
+# --------------------------------------------------------------------------- the chapter's numbers
+
+
+def test_self_check_rc_time_constant_and_pole():
+    # τ = RC = 10e3 Ω · 0.1e-6 F = 1e-3 s = 1 ms; the pole is -1/τ = -1000 rad/s
+    tau, pole = exercise("12-self-check", "tau"), exercise("12-self-check", "pole")
+    assert ureg.Quantity(tau.answer_key, pint_unit(tau.checker.unit)).to("ms").magnitude \
+        == pytest.approx(1.0, rel=1e-12)
+    assert ureg.Quantity(pole.answer_key, pole.checker.unit).to("rad/s").magnitude \
+        == pytest.approx(-1000.0, rel=1e-12)
+    assert tau.check("1 ms") and pole.check(-1000)
+
+
+def test_self_check_mass_spring_damper():
+    # ω_n = √(k/m) = √(50/2) = 5 rad/s; ζ = b/(2√(km)) = 4/(2·√100) = 0.2 < 1: underdamped
+    s = exercise_set("12-self-check")
+    assert s["wn"].answer_key == pytest.approx(5.0, rel=1e-12)
+    assert s["wn"].checker.unit == "rad/s"
+    assert s["zeta"].answer_key == pytest.approx(0.2, rel=1e-12)
+    assert s["damping"].answer_key == "underdamped"
+    assert s["damping"].check("underdamped") and not s["damping"].check("overdamped")
+
+
+def test_self_check_back_emf():
+    # e_b = K_e ω = 0.05 V·s/rad · 100 rad/s = 5 V
+    e_b = exercise("12-self-check", "back_emf")
+    assert e_b.answer_key == pytest.approx(5.0, rel=1e-12) and e_b.checker.unit == "V"
+    assert e_b.check("5 V") and e_b.check(ureg.Quantity(5000, "mV"))
+
+
+def test_self_check_spring_is_a_capacitor_and_La_is_neglected_for_its_speed():
+    s = exercise_set("12-self-check")
+    assert s["spring_analog"].answer_key == "capacitor"
+    assert "time constant" in s["neglect_La"].answer_key
+    assert not s["neglect_La"].check("Real motors have no armature inductance")
+
+
+# --------------------------------------------------------------------------- the quiz format
+
+
+def validate_quiz_question(q: dict) -> None:
+    """jupyterquiz's JSON schema (README and js/*.js of jupyterquiz 2.9)."""
+    assert set(q) <= {"question", "type", "answers", "precision", "code", "answer_cols"}
+    assert isinstance(q["question"], str) and q["question"]
+    assert q["type"] in ("numeric", "many_choice", "multiple_choice")
+    assert isinstance(q["answers"], list) and q["answers"]
+    json.dumps(q, allow_nan=False)
+    if q["type"] == "numeric":
+        kinds = [a["type"] for a in q["answers"]]
+        assert set(kinds) <= {"value", "range", "default"} and kinds.count("default") <= 1
+        assert any(a.get("correct") for a in q["answers"])
+        for a in q["answers"]:
+            if a["type"] == "range":
+                low, high = a["range"]
+                assert set(a) <= {"type", "range", "correct", "feedback"}
+                assert low < high and isinstance(a["correct"], bool)
+            elif a["type"] == "value":
+                assert isinstance(a["value"], (int, float)) and isinstance(a["correct"], bool)
+            else:
+                assert isinstance(a["feedback"], str)
+    else:
+        for a in q["answers"]:
+            assert set(a) <= {"answer", "correct", "feedback", "code"}
+            assert isinstance(a["answer"], str) and a["answer"]
+            assert isinstance(a["correct"], bool) and isinstance(a.get("feedback", ""), str)
+        assert sum(a["correct"] for a in q["answers"]) == 1
+
+
+@pytest.mark.parametrize(("set_key", "key"), EXERCISES)
+def test_to_quiz_validates_against_jupyterquiz(set_key, key):
+    ex = exercise(set_key, key)
+    q = ex.to_quiz()
+    validate_quiz_question(q)
+    if isinstance(ex.checker, Numeric):
+        right = [a for a in q["answers"] if a.get("correct")]
+        assert len(right) == 1 and right[0] is q["answers"][0]   # first match wins in the JS
+        low, high = right[0]["range"]
+        assert low <= ex.answer_key < high
+        assert ex.checker.unit in q["question"]
+    if isinstance(ex.checker, Symbolic | Choice):
+        assert len(q["answers"]) >= 3
+
+
+def test_numeric_quiz_feedback_matches_the_python_check():
+    q = exercise("12-self-check", "zeta").to_quiz()
+    named = [a for a in q["answers"] if a["type"] == "range" and a["range"][0] <= 0.02 <
+             a["range"][1]]
+    assert named and "ζ = b/(2km)" in named[0]["feedback"] and not named[0]["correct"]
+
+
+# ------------------------------------------------------------------- the quiz without a kernel
+
+# A stand-in for the few DOM features jupyterquiz's JavaScript uses; enough to render the
+# questions, type into a numeric box and click a choice, and read the feedback it shows.
+DOM_STUB = r"""
+const byId = new Map();
+class Element {
+  constructor(tag) {
+    this.nodeName = tag.toUpperCase(); this.children = []; this.parentElement = null;
+    this.dataset = {}; this.style = {}; this.className = ''; this.innerHTML = '';
+    this.innerText = ''; this.value = ''; this._id = '';
+    const el = this;
+    this.classList = {
+      add(c) { el.className = (el.className + ' ' + c).trim(); },
+      remove(c) { el.className = el.className.split(' ').filter(x => x !== c).join(' '); },
+      contains(c) { return el.className.split(' ').includes(c); },
+    };
+  }
+  get id() { return this._id; }
+  set id(v) { this._id = v; byId.set(v, this); }
+  get firstChild() { return this.children[0] || null; }
+  get nextElementSibling() {
+    const s = this.parentElement ? this.parentElement.children : [];
+    return s[s.indexOf(this) + 1] || null;
+  }
+  setAttribute(k, v) {
+    if (k.startsWith('data-')) this.dataset[k.slice(5)] = String(v);
+    else if (k === 'id') this.id = v; else this[k] = v;
+  }
+  appendChild(c) { c.parentElement = this; this.children.push(c); return c; }
+  append(...cs) { cs.forEach(c => this.appendChild(c)); }
+  addEventListener() {}
+  blur() {} focus() {}
+  getBoundingClientRect() { return {height: 0}; }
+  all() { return this.children.flatMap(c => [c, ...c.all()]); }
+  querySelector(sel) { return this.all().find(e => match(e, sel)) || null; }
+  getElementsByClassName(c) { return this.all().filter(e => e.classList.contains(c)); }
+  closest(sel) { let e = this; while (e && !match(e, sel)) e = e.parentElement; return e; }
+}
+function match(e, sel) {
+  return sel.startsWith('.') ? e.classList.contains(sel.slice(1))
+                             : e.nodeName === sel.toUpperCase();
+}
+globalThis.document = {
+  body: new Element('body'), head: new Element('head'),
+  createElement: tag => new Element(tag),
+  getElementById: id => byId.get(id) || null,
+  getElementsByClassName: c => document.body.getElementsByClassName(c),
+};
+"""
+
+DRIVER = r"""
+const results = [];
+const root = document.getElementById(ROOT_ID);
+for (const wrapper of root.children.filter(w => w.classList.contains('Quiz'))) {
+  const fb = wrapper.children.find(c => c.id.startsWith('fb'));
+  const input = wrapper.all().find(e => e.nodeName === 'INPUT' && e.type === 'text');
+  const r = {kind: input ? 'numeric' : 'choice', answers: []};
+  if (input) {
+    for (const typed of TYPED[results.length]) {
+      input.value = String(typed);
+      input.onkeypress({which: 13, keyCode: 13});
+      r.answers.push([typed, fb.className, fb.innerHTML]);
+    }
+  } else {
+    for (const label of wrapper.all().filter(e => e.nodeName === 'LABEL')) {
+      globalThis.event = {srcElement: label};
+      label.onclick.call(label);
+      r.answers.push([label.dataset.correct, fb.className, fb.innerHTML]);
+    }
+  }
+  results.push(r);
+}
+console.log(JSON.stringify(results));
+"""
+
+
+@pytest.fixture(scope="module")
+def stored_quiz_outputs(tmp_path_factory):
+    """Each set's ``.quiz()`` run in a real kernel; the outputs as stored in the notebook."""
+    nbformat = pytest.importorskip("nbformat")
+    nbclient = pytest.importorskip("nbclient")
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell("from ctrlmodels.exercises import exercise_set")]
+    nb.cells += [nbformat.v4.new_code_cell(f"exercise_set({key!r}).quiz()") for key in SET_KEYS]
+    nbclient.NotebookClient(nb, timeout=120, kernel_name="python3").execute()
+    path = tmp_path_factory.mktemp("quiz") / "quiz.ipynb"
+    nbformat.write(nb, path)
+    stored = nbformat.read(path, as_version=4)                      # what a book build reads
+    return dict(zip(SET_KEYS, (cell.outputs for cell in stored.cells[1:]), strict=True))
+
+
+def page_parts(outputs) -> tuple[str, str]:
+    """The HTML and the JavaScript a static page gets from one cell's stored outputs."""
+    html = [o.data["text/html"] for o in outputs if "text/html" in o.get("data", {})]
+    js = [o.data["application/javascript"] for o in outputs
+          if "application/javascript" in o.get("data", {})]
+    assert len(html) == 1 and len(js) == 1
+    return html[0], js[0]
+
+
+@pytest.mark.parametrize("key", SET_KEYS)
+def test_stored_quiz_embeds_every_question_and_fetches_nothing(stored_quiz_outputs, key):
+    html, js = page_parts(stored_quiz_outputs[key])
+    root = re.search(r'<div id="(\w+)"', html).group(1)
+    embedded = re.search(rf"var questions{root}=(.*?);\n\nif \(typeof Question", js, re.S)
+    assert json.loads(embedded.group(1)) == json.loads(json.dumps(exercise_set(key).to_quiz()))
+    assert "fetch(" not in js and f"show_questions(questions{root}, {root})" in js
+
+
+QUIZ_IDS = """
+import json, random, re, jupyterquiz.dynamic.display as shown
+from ctrlmodels.exercises import exercise_set
+outputs = []
+shown.display = lambda obj: outputs.append(obj.data)
+random.seed(0); before = random.random(); random.seed(0)
+exercise_set("12-self-check").quiz(); exercise_set("12-self-check").quiz()
+exercise_set("02-series-rlc").quiz()
+assert random.random() == before, "quiz() changed the caller's random state"
+print(json.dumps([re.match(r'<div id="(\\w+)"', html).group(1) for html in outputs[::2]]))
+"""
+
+
+def test_quiz_output_is_the_same_on_every_run_but_unique_on_a_page():
+    runs = [subprocess.run([sys.executable, "-c", QUIZ_IDS], capture_output=True, text=True,
+                           check=True).stdout for _ in range(2)]
+    assert runs[0] == runs[1]                       # nbval compares the stored output
+    ids = json.loads(runs[0])
+    assert len(ids) == len(set(ids)) == 3
+
+
+@pytest.mark.skipif(shutil.which("node") is None, reason="node runs the page's JavaScript")
+@pytest.mark.parametrize("key", SET_KEYS)
+def test_stored_quiz_answers_right_and_wrong_in_the_page(stored_quiz_outputs, key, tmp_path):
+    html, js = page_parts(stored_quiz_outputs[key])
+    root = re.search(r'<div id="(\w+)"', html).group(1)
+    attributes = dict(re.findall(r'data-(\w+)="([^"]*)"', html.split(">", 1)[0]))
+    exercises = list(exercise_set(key))
+    typed = [[e.answer_key, e.answer_key * 10, -e.answer_key] if isinstance(e.checker, Numeric)
+             else [] for e in exercises]
+    page = (DOM_STUB
+            + f"const container = document.createElement('div'); container.id = '{root}';\n"
+            + "".join(f"container.dataset[{k!r}] = {v!r};\n" for k, v in attributes.items())
+            + f"document.body.appendChild(container); globalThis.{root} = container;\n"
+            + f"const ROOT_ID = '{root}'; const TYPED = {json.dumps(typed)};\n"
+            + f"require('vm').runInThisContext({json.dumps(js)});\n" + DRIVER)
+    script = tmp_path / "page.js"
+    script.write_text(page)
+    run = subprocess.run(["node", str(script)], capture_output=True, text=True, timeout=60)
+    assert run.returncode == 0, run.stderr
+    results = json.loads(run.stdout.strip().splitlines()[-1])
+    assert len(results) == len(exercises)
+    for ex, result in zip(exercises, results, strict=True):
+        if isinstance(ex.checker, Numeric):
+            assert result["kind"] == "numeric"
+            (_, right, _), (_, tenfold, message), (_, negated, sign) = result["answers"]
+            assert right.split() == ["Feedback", "correct"], ex.key
+            assert "incorrect" in tenfold.split() and "incorrect" in negated.split()
+            assert "10^1" in message or "is what" in message, (ex.key, message)
+            assert "sign" in sign or "is what" in sign, (ex.key, sign)
+        else:
+            assert result["kind"] == "choice"
+            shown = {correct: cls for correct, cls, _ in result["answers"]}
+            assert shown["true"].split() == ["Feedback", "correct"], ex.key
+            assert "incorrect" in shown["false"].split()
+            assert len(result["answers"]) == len(ex.to_quiz()["answers"])
+
+
+# --------------------------------------------------------------------------- the building blocks
+
+
+def test_checks_refuse_bad_definitions():
+    with pytest.raises(ValueError, match="unit"):
+        Numeric(1.0, "parsecs per fortnight squared banana")
+    with pytest.raises(ValueError, match="atol"):
+        Numeric(0.0, "s")
+    with pytest.raises(ValueError, match="rtol"):
+        Numeric(1.0, "s", rtol=0)
+    with pytest.raises(ValueError, match="correct"):
+        Choice("d", ["a", "b"])
+    with pytest.raises(ValueError, match="differ"):
+        Choice("a", ["a", "A"])
+    with pytest.raises(TypeError):
+        Symbolic("1/s", {})
+    with pytest.raises(ValueError, match="x"):
+        Symbolic(sympy.Symbol("x") / sympy.Symbol("s"), {})
+    with pytest.raises(ValueError, match="points"):
+        Exercise("k", "prompt", Numeric(1.0, "s"), points=0)
+    with pytest.raises(ValueError, match="differ"):
+        ExerciseSet("k", "t", [Exercise("a", "p", Numeric(1.0, "s"))] * 2)
+
+
+def test_numeric_expected_as_a_quantity_is_converted():
+    check = Numeric(ureg.Quantity(1e-3, "s"), "ms")
+    assert check.key == pytest.approx(1.0) and check.key_text == "1 ms"
+
+
+def test_exercises_are_immutable():
+    ex = exercise("12-self-check", "tau")
+    with pytest.raises(AttributeError):
+        ex.points = 100
+    with pytest.raises(TypeError):
+        ex.checker.alternatives["ζ = b/(2km)"] = 1.0
