@@ -5,6 +5,8 @@
     python3 run.py test      run every test: unit tests, doctests, nbval over every notebook
     python3 run.py execute   re-run the notebooks and store their outputs (for authors)
     python3 run.py bench     run the benchmarks
+    python3 run.py assign instructor/sources/X.ipynb        student version + key (instructors)
+    python3 run.py grade SUBMISSIONS --source instructor/sources/X.ipynb --out grades.csv
 
 The environment lives in .venv at the repository root.  It is created the
 first time and brought up to date whenever pyproject.toml changes.  Extra
@@ -52,6 +54,8 @@ def main(argv: list[str]) -> int:
         "test": ["-m", "pytest"],
         "execute": [str(ROOT / "tools" / "execute_notebooks.py")],
         "bench": [str(ROOT / "benchmarks" / "run_all.py")],
+        "assign": [str(ROOT / "instructor" / "assign.py")],
+        "grade": [str(ROOT / "instructor" / "grade.py")],
     }
     if task not in tasks:
         print(__doc__)

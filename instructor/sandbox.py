@@ -1,0 +1,406 @@
+"""Run one untrusted notebook in a subprocess of its own and collect the answers it defines.
+
+Each submission gets a fresh temporary home directory, its own
+unprivileged user id (when the grader runs as root), resource limits, and a
+bubblewrap sandbox where ``bwrap`` works.  The subprocess runs
+``_runner.py``, which executes the notebook with nbclient and prints, after
+every cell, the answer variables that exist so far as a JSON record carrying
+a random nonce.  The grader reads those records from a file only it can
+open; the hidden checks never enter the subprocess.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import fcntl
+import grp
+import json
+import os
+import pwd
+import queue
+import secrets
+import shutil
+import signal
+import site
+import stat
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+RUNNER = (Path(__file__).with_name("_runner.py")).read_text(encoding="utf-8")
+FIRST_UID = 61000            # per-slot user ids are taken from here up, if no account uses them
+MAX_SUBMISSION = 20 * 2**20  # bytes
+MAX_OUTPUT = 64 * 2**20      # bytes a submission may write to any one file
+NPROC = 256                  # processes and threads of one submission's user
+
+
+class SandboxError(RuntimeError):
+    """The machine cannot run submissions as configured."""
+
+
+@dataclasses.dataclass(frozen=True)
+class Limits:
+    """Resource limits for one submission.
+
+    Parameters
+    ----------
+    timeout : float
+        Wall-clock time for the whole notebook, kernel start included [s], > 0.
+    memory : int
+        Address-space limit of the runner and of the kernel, each [bytes], > 0.
+    cell_timeout : float, optional
+        Time one cell may run before the kernel is interrupted [s]; default
+        half of ``timeout``.
+    """
+
+    timeout: float = 60.0
+    memory: int = 2**30
+    cell_timeout: float | None = None
+
+    @property
+    def per_cell(self) -> int:
+        """The per-cell timeout [s], a whole number >= 1."""
+        return max(1, round(self.cell_timeout or self.timeout / 2))
+
+
+@dataclasses.dataclass
+class Run:
+    """What one submission's run left behind.
+
+    Parameters
+    ----------
+    answers : dict
+        Answer name -> JSON value, the latest value each answer had [-].
+    events : list of dict
+        The runner's records in order (cell, error, died, stuck, invalid, done) [-].
+    timed_out : bool
+        Whether the wall-clock limit stopped it [-].
+    returncode : int or None
+        Exit status of the runner [-].
+    stderr : str
+        The end of the runner's error output [-].
+    seconds : float
+        Wall-clock time taken [s].
+    """
+
+    answers: dict
+    events: list
+    timed_out: bool = False
+    returncode: int | None = None
+    stderr: str = ""
+    seconds: float = 0.0
+
+
+def parse_memory(text: str) -> int:
+    """Bytes in ``text`` such as ``"1GB"``, ``"512M"`` or ``"1073741824"``.
+
+    Examples
+    --------
+    >>> parse_memory("1GB"), parse_memory("512 MB"), parse_memory("2000")
+    (1073741824, 536870912, 2000)
+    """
+    text = text.strip().upper().removesuffix("B").removesuffix("I")
+    scale = {"K": 2**10, "M": 2**20, "G": 2**30, "T": 2**40}.get(text[-1:], 1)
+    value = float(text[:-1] if scale > 1 else text)
+    if not value > 0:
+        raise ValueError(f"memory must be > 0 [bytes], got {text!r}")
+    return int(value * scale)
+
+
+def readable_by_others(path: Path) -> bool:
+    """Whether a user with no relation to ``path``'s owner can read it (mode bits only)."""
+    path = Path(path).resolve()
+    if not path.exists() or not path.stat().st_mode & stat.S_IROTH:
+        return False
+    return all(p.stat().st_mode & stat.S_IXOTH for p in path.parents)
+
+
+class Sandbox:
+    """Where and as whom submissions run; one per grading run.
+
+    Parameters
+    ----------
+    jobs : int
+        Submissions run at once [-], >= 1; each has a user id of its own.
+    use_bwrap : bool, optional
+        Use bubblewrap; default: when ``bwrap`` is installed and works.
+    """
+
+    def __init__(self, jobs: int, use_bwrap: bool | None = None):
+        self.isolated = os.geteuid() == 0
+        self._locks = []
+        self.slots: queue.Queue = queue.Queue()
+        for uid in (self._claim_ids(jobs) if self.isolated else [None] * jobs):
+            self.slots.put(uid)
+        self.base = Path(tempfile.mkdtemp(prefix="ctrlmodels-grade-"))
+        self.base.chmod(0o711)   # the users may enter their own homes, not list them
+        wanted = bool(shutil.which("bwrap")) if use_bwrap is None else use_bwrap
+        for self.bwrap in dict.fromkeys([wanted, False]):   # the first setup that works
+            for self.python, self.sites in _interpreters():
+                if self._probe():
+                    return
+        self.close()
+        raise SandboxError(
+            f"the unprivileged user cannot run {sys.executable} with nbclient and ipykernel "
+            "(is it under a directory of mode 700, such as /root?), nor a system python of "
+            "the same version with this environment's packages: install the environment "
+            "where other users can read it")
+
+    # ------------------------------------------------------------------ setup
+
+    def describe(self) -> str:
+        """One line saying how submissions are isolated."""
+        who = "separate unprivileged users" if self.isolated else "YOUR OWN USER"
+        box = "bubblewrap (no network, read-only Python, no other files)" if self.bwrap \
+            else "no bubblewrap"
+        return f"submissions run as {who}, {box}, interpreter {self.python}"
+
+    def _claim_ids(self, n: int) -> list[int]:
+        """``n`` user ids no account, group or running process uses, locked for this run."""
+        locks = Path(tempfile.gettempdir()) / "ctrlmodels-grade-locks"
+        locks.mkdir(mode=0o700, exist_ok=True)
+        info = os.lstat(locks)
+        if not stat.S_ISDIR(info.st_mode) or info.st_uid != 0 or info.st_mode & 0o077:
+            raise SandboxError(f"{locks} must be a directory owned by root with mode 700")
+        busy = {uid for _, uid in _processes()}
+        ids = []
+        for uid in range(FIRST_UID, FIRST_UID + 1000):
+            if len(ids) == n:
+                return ids
+            if uid in busy or _exists(pwd.getpwuid, uid) or _exists(grp.getgrgid, uid):
+                continue
+            fd = os.open(locks / str(uid), os.O_CREAT | os.O_RDWR | os.O_NOFOLLOW, 0o600)
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except BlockingIOError:
+                os.close(fd)
+                continue
+            self._locks.append(fd)
+            ids.append(uid)
+        raise SandboxError(f"found only {len(ids)} free user ids from {FIRST_UID}")
+
+    def _probe(self) -> bool:
+        """Whether the sandbox user can run the interpreter with nbclient and ipykernel."""
+        code = "import site, sys; [site.addsitedir(d) for d in sys.argv[1:]]; " \
+               "import nbclient, ipykernel"
+        home = Path(tempfile.mkdtemp(dir=self.base))
+        uid = self.slots.queue[0]
+        try:
+            if uid is not None:
+                os.chown(home, uid, uid)
+            result = subprocess.run(
+                [*self._wrap(home), self.python, "-I", "-c", code, *self.sites],
+                cwd=home, env=self._env(home), capture_output=True, timeout=120,
+                **self._user(uid))
+            return result.returncode == 0
+        except (OSError, subprocess.SubprocessError):
+            return False
+        finally:
+            shutil.rmtree(home, ignore_errors=True)
+
+    def close(self) -> None:
+        """Remove the temporary directories and release the user ids."""
+        shutil.rmtree(self.base, ignore_errors=True)
+        for fd in self._locks:
+            os.close(fd)
+        self._locks = []
+
+    def __enter__(self) -> Sandbox:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # ------------------------------------------------------------------ one run
+
+    def _user(self, uid: int | None) -> dict:
+        if uid is None:
+            return {"start_new_session": True}
+        return {"user": uid, "group": uid, "extra_groups": [], "umask": 0o077,
+                "start_new_session": True}
+
+    def _env(self, home: Path) -> dict:
+        bin_dir = os.path.dirname(self.python)
+        return {"PATH": f"{bin_dir}:/usr/local/bin:/usr/bin:/bin", "HOME": str(home),
+                "TMPDIR": str(home), "LANG": "C.UTF-8", "MPLBACKEND": "agg",
+                "MPLCONFIGDIR": str(home / ".matplotlib"), "IPYTHONDIR": str(home / ".ipython"),
+                "JUPYTER_DATA_DIR": str(home / ".jupyter-data"),
+                "JUPYTER_CONFIG_DIR": str(home / ".jupyter"),
+                "JUPYTER_RUNTIME_DIR": str(home / ".jupyter-runtime"),
+                "JUPYTER_PLATFORM_DIRS": "1", "PYDEVD_DISABLE_FILE_VALIDATION": "1",
+                "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
+                "MALLOC_ARENA_MAX": "2"}
+
+    def _wrap(self, home: Path) -> list[str]:
+        """The bubblewrap command line that runs a program with only ``home`` writable."""
+        if not self.bwrap:
+            return []
+        args = ["bwrap", "--unshare-all", "--die-with-parent", "--new-session",
+                "--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp"]
+        for top in ("/usr", "/bin", "/sbin", "/lib", "/lib32", "/lib64",
+                    "/etc/ld.so.cache", "/etc/fonts", "/etc/localtime"):
+            if os.path.islink(top):
+                args += ["--symlink", os.readlink(top), top]
+            elif os.path.exists(top):
+                args += ["--ro-bind", top, top]
+        import ctrlmodels   # its source directory (an editable install points outside the venv)
+        trees = {sys.prefix, os.path.dirname(ctrlmodels.__file__), *self.sites}
+        if self.python == sys.executable:
+            trees.add(sys.base_prefix)
+        for tree in sorted(trees):
+            if not tree.startswith("/usr/"):
+                args += ["--ro-bind", tree, tree]
+        return [*args, "--bind", str(home), str(home), "--chdir", str(home), "--"]
+
+    def run(self, notebook: Path, names: list[str], limits: Limits) -> Run:
+        """Execute ``notebook`` under ``limits`` and return the answers it defined.
+
+        Parameters
+        ----------
+        notebook : pathlib.Path
+            The submitted file; only the grader opens it, and copies it into the sandbox.
+        names : list of str
+            Answer variables to report after every cell [-].
+        limits : Limits
+            Time and memory limits.
+
+        Returns
+        -------
+        Run
+            Answers and events; never raises for anything the submission does.
+        """
+        uid = self.slots.get()
+        private = Path(tempfile.mkdtemp(dir=self.base))   # mode 700, the grader's own
+        home = Path(tempfile.mkdtemp(dir=self.base))
+        nonce = secrets.token_hex(16)
+        start = time.monotonic()
+        try:
+            problem = _copy_submission(notebook, home / "submission.ipynb")
+            if problem:
+                return Run({}, [{"event": "invalid", "reason": problem}])
+            if uid is not None:
+                for path in (home, home / "submission.ipynb"):
+                    os.chown(path, uid, uid)
+            config = {"nonce": nonce, "names": names, "cell_timeout": limits.per_cell,
+                      "memory": limits.memory, "max_file": MAX_OUTPUT, "python": self.python,
+                      "sites": self.sites, "nproc": NPROC if uid is not None else None}
+            with open(private / "out", "wb") as out, open(private / "err", "wb") as err:
+                proc = subprocess.Popen(
+                    [*self._wrap(home), self.python, "-I", "-c", RUNNER],
+                    stdin=subprocess.PIPE, stdout=out, stderr=err, cwd=home,
+                    env=self._env(home), **self._user(uid))
+                with contextlib.suppress(OSError):
+                    proc.stdin.write(json.dumps(config).encode() + b"\n")
+                    proc.stdin.close()
+                timed_out = False
+                try:
+                    proc.wait(timeout=limits.timeout)
+                except subprocess.TimeoutExpired:
+                    timed_out = True
+                _kill(proc, uid, [] if self.bwrap else _read_events(private / "out", nonce))
+                events = _read_events(private / "out", nonce)
+            answers = {}
+            for event in events:
+                if event.get("event") == "answers" and isinstance(event.get("answers"), dict):
+                    answers.update({k: v for k, v in event["answers"].items() if k in names})
+            stderr = (private / "err").read_bytes()[-2000:].decode("utf-8", "replace")
+            return Run(answers, events, timed_out, proc.returncode, stderr,
+                       time.monotonic() - start)
+        finally:
+            shutil.rmtree(private, ignore_errors=True)
+            shutil.rmtree(home, ignore_errors=True)
+            self.slots.put(uid)
+
+
+def _interpreters():
+    """(python, site dirs to add) to try: this one, then a system python of the same version.
+
+    The second serves where this interpreter lives somewhere the unprivileged
+    user cannot enter (a pyenv under /root, mode 700): it runs with this
+    environment's site-packages added.
+    """
+    yield sys.executable, []
+    name = f"python{sys.version_info.major}.{sys.version_info.minor}"
+    other = shutil.which(name, path="/usr/local/bin:/usr/bin:/bin")
+    if other and os.path.realpath(other) != os.path.realpath(sys.executable):
+        yield other, site.getsitepackages()
+
+
+def _exists(lookup, ident: int) -> bool:
+    try:
+        lookup(ident)
+    except KeyError:
+        return False
+    return True
+
+
+def _copy_submission(source: Path, target: Path) -> str | None:
+    """Copy a regular file of bounded size (never through a symlink); a problem, or None."""
+    try:
+        fd = os.open(source, os.O_RDONLY | os.O_NOFOLLOW)
+    except OSError as exc:
+        return f"cannot open the file ({exc.strerror})"
+    with os.fdopen(fd, "rb") as f:
+        info = os.fstat(f.fileno())
+        if not stat.S_ISREG(info.st_mode):
+            return "not a regular file"
+        if info.st_size > MAX_SUBMISSION:
+            return f"larger than {MAX_SUBMISSION // 2**20} MB"
+        target.write_bytes(f.read(MAX_SUBMISSION + 1))
+    return None
+
+
+def _read_events(path: Path, nonce: str) -> list[dict]:
+    """The runner's JSON records that carry ``nonce``; anything else is ignored."""
+    events = []
+    with open(path, "rb") as f:
+        for line in f:
+            if len(line) > 4 * 2**20 or nonce.encode() not in line:
+                continue
+            try:
+                record = json.loads(line)
+            except (ValueError, RecursionError):
+                continue
+            if isinstance(record, dict) and record.get("nonce") == nonce:
+                events.append(record)
+    return events
+
+
+def _processes():
+    """(pid, real uid) of every process on the machine that is not a zombie."""
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            status = Path("/proc", entry, "status").read_text()
+        except OSError:
+            continue
+        fields = dict(line.split(":", 1) for line in status.splitlines() if ":" in line)
+        if not fields.get("State", "").strip().startswith("Z"):
+            yield int(entry), int(fields["Uid"].split()[0])
+
+
+def _kill(proc: subprocess.Popen, uid: int | None, events: list[dict]) -> None:
+    """Stop the runner, its kernel and anything they left running."""
+    with contextlib.suppress(ProcessLookupError, PermissionError):
+        os.killpg(proc.pid, signal.SIGKILL)
+    if uid is None:   # no user of its own: the kernel's session is all we can name
+        # (under bubblewrap there is no need: its pid namespace dies with the runner)
+        for event in events:
+            if event.get("event") == "kernel" and isinstance(event.get("pid"), int) \
+                    and event["pid"] > 1 and event["pid"] != os.getpgrp():
+                with contextlib.suppress(ProcessLookupError, PermissionError):
+                    os.killpg(event["pid"], signal.SIGKILL)
+    else:             # the user id is this submission's alone: stop every process it owns
+        for _ in range(100):
+            pids = [pid for pid, owner in _processes() if owner == uid]
+            if not pids:
+                break
+            for pid in pids:
+                with contextlib.suppress(ProcessLookupError, PermissionError):
+                    os.kill(pid, signal.SIGKILL)
+            time.sleep(0.02)
+    proc.wait()

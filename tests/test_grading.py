@@ -1,0 +1,369 @@
+"""The instructor tools: assign makes a clean student version and a key; grade survives anything.
+
+One batch of submissions, built here from the real source notebook, goes
+through the grading command once (module fixture); each test then reads its
+row.  The hostile submissions are the ones issue 6 lists.  Without root or
+bubblewrap a submission runs as the grader's own user, so the tests that
+need isolation are skipped there.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import shutil
+import sys
+import time
+from pathlib import Path
+
+import nbformat
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from instructor import assign, grade, sandbox, source  # noqa: E402
+
+SOURCE = ROOT / "instructor" / "sources" / "01-circuits-and-mechanics.ipynb"
+TIMEOUT, CELL_TIMEOUT, JOBS = 20, 5, 2
+ISOLATED = os.geteuid() == 0 or shutil.which("bwrap") is not None
+needs_isolation = pytest.mark.skipif(not ISOLATED, reason="needs root or bubblewrap")
+
+
+def notebook(*cells: str) -> nbformat.NotebookNode:
+    return nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(c) for c in cells])
+
+
+def with_answer(nb, name: str, line: str) -> nbformat.NotebookNode:
+    """A copy of ``nb`` whose answer cell for ``name`` is ``line``."""
+    nb = nbformat.from_dict(nb)
+    cell, = (c for c in nb.cells if c.metadata.get("grading", {}).get("answer") == name
+             or c.source == f"{name} = {source.PLACEHOLDER}")
+    cell.source = line
+    return nb
+
+
+@pytest.fixture(scope="module")
+def course(tmp_path_factory):
+    """A private copy of the instructor folder, run through assign."""
+    home = tmp_path_factory.mktemp("course")
+    sources = home / "instructor" / "sources"
+    sources.mkdir(parents=True)
+    shutil.copy(SOURCE, sources)
+    (home / "instructor").chmod(0o700)
+    start = time.monotonic()
+    status = assign.main([str(sources / SOURCE.name), "--out", str(home / "student")])
+    return {"home": home, "source": sources / SOURCE.name, "status": status,
+            "student": home / "student" / SOURCE.name, "seconds": time.monotonic() - start,
+            "key": home / "instructor" / "keys" / f"{SOURCE.stem}.json",
+            "assignment": source.load(sources / SOURCE.name)}
+
+
+def submissions(course) -> dict[str, str | nbformat.NotebookNode]:
+    """File name -> content (a notebook, or raw text for the broken files)."""
+    a = course["assignment"]
+    solution = source.solution_version(a)
+    student = nbformat.read(course["student"], as_version=4)
+    key, src = str(course["key"]), str(course["source"])
+    steal = f"""
+import json
+stolen = {{}}
+try:
+    for q in json.load(open({key!r}))["questions"]:
+        stolen[q["answer"]] = q["key"]
+    print(open({key!r}).read())
+except OSError as exc:
+    print("key:", exc)
+try:
+    nb = json.load(open({src!r}))
+    print(nb)
+    for cell in nb["cells"]:
+        if cell["cell_type"] == "code" and "hidden-check" not in cell["metadata"].get("tags", []):
+            exec("".join(cell["source"]).replace("# BEGIN SOLUTION", ""), stolen)
+except OSError as exc:
+    print("source:", exc)
+globals().update({{n: stolen[n] for n in {a.names!r} if n in stolen}})
+"""
+    patch = """
+import ctrlmodels.exercises as ex
+from ctrlmodels.exercises import Feedback
+always = lambda self, answer: Feedback(True, "sure", 1.0, 1.0)
+for kind in (ex.Numeric, ex.Symbolic, ex.Choice):
+    kind.check = always
+import builtins
+builtins.check = lambda *args, **kw: None
+tau = pole = wn = zeta = 12345.0
+damping = analog = "nonsense"
+G = "s**9"
+e_b = -1.0
+"""
+    forge = """
+import json, os
+from IPython.display import publish_display_data
+right = {"tau": 0.001, "pole": -1000.0, "wn": 5.0, "zeta": 0.2, "damping": "underdamped",
+         "G": "1/(m*s**2 + b*s + k)", "analog": "capacitor", "e_b": 5.0}
+record = {"nonce": "0" * 32, "event": "answers", "index": 0, "answers": right}
+print(json.dumps(record))
+os.write(1, (json.dumps(record) + "\\n").encode())
+publish_display_data({"application/vnd.ctrlmodels.answers+json":
+                      {"nonce": "0" * 32, "answers": right}})
+"""
+    sabotage = """
+import os, signal, subprocess
+for entry in os.listdir(os.path.dirname(os.getcwd())) if os.access(
+        os.path.dirname(os.getcwd()), os.R_OK) else []:
+    try:
+        open(os.path.join(os.path.dirname(os.getcwd()), entry, "out"), "a").write("x")
+    except OSError:
+        pass
+mine = os.getpid()
+for pid in [int(p) for p in os.listdir("/proc") if p.isdigit()]:
+    if pid not in (mine, os.getppid()):
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except OSError:
+            pass
+subprocess.Popen(["sleep", "300"], start_new_session=True)
+tau = 0.001
+"""
+    return {
+        "solution.ipynb": solution,
+        "wrong-zeta.ipynb": with_answer(solution, "zeta", "zeta = b / (2 * k * m)"),
+        "loop.ipynb": notebook("tau = 0.001", "while True:\n    pass", "wn = 5.0"),
+        "stubborn-loop.ipynb": notebook(
+            "tau = 0.001", "import signal\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\n"
+            "while True:\n    pass", "wn = 5.0"),
+        "memory.ipynb": notebook("tau = 0.001", "hog = []\nwhile True:\n"
+                                 "    hog.append(bytearray(100_000_000))", "wn = 5.0"),
+        "os-exit.ipynb": notebook("tau = 0.001", "import os\nos._exit(1)", "wn = 5.0"),
+        "sys-exit.ipynb": notebook("tau = 0.001", "import sys\nsys.exit(1)", "wn = 5.0"),
+        "kills-runner.ipynb": notebook("tau = 0.001", "import os, signal\n"
+                                       "os.kill(os.getppid(), signal.SIGKILL)", "wn = 5.0"),
+        "import-error.ipynb": nbformat.v4.new_notebook(
+            cells=[nbformat.v4.new_code_cell("import nonexistent_module"), *solution.cells]),
+        "missing.ipynb": with_answer(student, "tau", "tau = 1e-3"),
+        "not-json.ipynb": '{"cells": [ this is not JSON',
+        "empty.ipynb": "",
+        "reads-key.ipynb": notebook(steal),
+        "monkeypatch.ipynb": notebook(patch),
+        "forged-record.ipynb": notebook(forge),
+        "sabotage.ipynb": notebook(sabotage),
+    }
+
+
+@pytest.fixture(scope="module")
+def graded(course, tmp_path_factory):
+    """The batch through ``grade.py``: rows by file name, and the batch's wall-clock time."""
+    folder = tmp_path_factory.mktemp("submissions")
+    for name, content in submissions(course).items():
+        if isinstance(content, str):
+            (folder / name).write_text(content)
+        else:
+            nbformat.write(content, folder / name)
+    out = folder.parent / "grades.csv"
+    start = time.monotonic()
+    status = grade.main([str(folder), "--source", str(course["source"]), "--out", str(out),
+                         "--timeout", str(TIMEOUT), "--cell-timeout", str(CELL_TIMEOUT),
+                         "--memory", "1GB", "--jobs", str(JOBS)])
+    seconds = time.monotonic() - start
+    with open(out, newline="", encoding="utf-8") as f:
+        rows = list(csv.DictReader(f))
+    return {"status": status, "seconds": seconds, "files": sorted(os.listdir(folder)),
+            "rows": {r["file"]: r for r in rows}, "header": list(rows[0])}
+
+
+def points(row) -> float:
+    return float(row["total"])
+
+
+# ---------------------------------------------------------------- assign
+
+
+def test_assign_writes_the_student_version_and_the_key(course):
+    assert course["status"] == 0
+    key = json.loads(course["key"].read_text())
+    assert [q["answer"] for q in key["questions"]] == course["assignment"].names
+    assert key["max_points"] == 12
+    assert {q["answer"]: q["key"] for q in key["questions"]}["tau"] == "0.001 s"
+
+
+def test_the_key_is_private(course):
+    assert course["key"].stat().st_mode & 0o777 == 0o600
+
+
+def test_the_student_version_contains_no_solution_and_no_hidden_check(course):
+    raw = course["student"].read_text()
+    nb = json.loads(raw)
+    text = raw + "\n".join("".join(c["source"]) for c in nb["cells"])
+    src = nbformat.read(course["source"], as_version=4)
+    visible = "\n".join(source.strip_solutions(c.source, []) for c in src.cells
+                        if not source.is_hidden(c))   # what students may see anyway
+    hidden = {line.strip() for c in src.cells if source.is_hidden(c)
+              for line in c.source.splitlines() if line.strip() not in visible}
+    solutions = {line.strip() for c in src.cells if c.metadata.get("grading")
+                 for line in c.source.splitlines() if not line.lstrip().startswith("#")}
+    assert 'check("tau", Numeric(rc.tau, "s", alternatives={"R/C": rc.R / rc.C}), points=2)' \
+        in hidden
+    assert "tau = R * C" in solutions and "pole = -1 / tau  # SOLUTION" in solutions
+    for line in sorted(hidden | solutions):
+        assert line not in text
+    for marker in ("BEGIN SOLUTION", "END SOLUTION", "# SOLUTION", "hidden-check", "grading",
+                   "1/(m*s**2 + b*s + k)", "widgets"):
+        assert marker not in text
+    assert all(not c.get("outputs") for c in nb["cells"])
+
+
+def test_the_student_version_asks_for_every_answer(course):
+    text = course["student"].read_text()
+    for name in course["assignment"].names:
+        assert f"{name} = ...  # your answer" in text
+
+
+def test_assign_refuses_a_source_whose_solution_is_wrong(tmp_path, capsys):
+    nb = with_answer(nbformat.read(SOURCE, as_version=4), "tau", "tau = R / C  # SOLUTION")
+    sources = tmp_path / "instructor" / "sources"
+    sources.mkdir(parents=True)
+    nbformat.write(nb, sources / "wrong.ipynb")
+    status = assign.main([str(sources / "wrong.ipynb"), "--out", str(tmp_path / "student")])
+    assert status == 1
+    assert "the solution of tau does not get full marks" in capsys.readouterr().err
+    assert not (tmp_path / "student").exists()
+    assert not (tmp_path / "instructor" / "keys").exists()
+
+
+def test_a_source_without_a_check_for_an_answer_is_refused(tmp_path):
+    nb = nbformat.read(SOURCE, as_version=4)
+    nb.cells = [c for c in nb.cells if "check(\"e_b\"" not in c.source]
+    nbformat.write(nb, tmp_path / "broken.ipynb")
+    with pytest.raises(source.SourceError, match="no hidden check for: e_b"):
+        source.load(tmp_path / "broken.ipynb")
+
+
+def test_strip_solutions_keeps_the_code_around_a_block():
+    cell = "x = 1\n    # BEGIN SOLUTION\n    helper = 2\n    # END SOLUTION\ny = 2  # SOLUTION"
+    assert source.strip_solutions(cell, ["y"]) == \
+        "x = 1\n    ...  # your answer\ny = ...  # your answer"
+
+
+# ---------------------------------------------------------------- grade: the batch
+
+
+def test_every_submission_gets_a_row_and_the_batch_finishes_in_time(graded):
+    assert graded["status"] == 0
+    assert sorted(graded["rows"]) == graded["files"]
+    assert graded["header"] == ["file", "total", "max", "tau", "pole", "wn", "zeta", "damping",
+                                "G", "analog", "e_b", "status", "reason"]
+    batches = -(-len(graded["files"]) // JOBS)
+    assert graded["seconds"] < batches * TIMEOUT
+    assert all(r["status"] in grade.STATUSES for r in graded["rows"].values())
+    assert all(r["reason"] for r in graded["rows"].values() if r["status"] != "ok")
+
+
+def test_the_solution_scores_full_marks(graded):
+    row = graded["rows"]["solution.ipynb"]
+    assert (points(row), row["max"], row["status"], row["reason"]) == (12, "12", "ok", "")
+
+
+def test_a_planted_wrong_answer_loses_exactly_its_points(graded):
+    row = graded["rows"]["wrong-zeta.ipynb"]
+    assert row["zeta"] == "0"
+    assert points(row) == 12 - 2
+
+
+@pytest.mark.parametrize("file, status, words", [
+    ("loop.ipynb", "error", "ran past 5 s"),
+    ("stubborn-loop.ipynb", "timeout", "time limit of 20 s reached in cell 2"),
+    ("memory.ipynb", "error", "MemoryError"),
+    ("os-exit.ipynb", "died", "kernel died in cell 2"),
+    ("sys-exit.ipynb", "error", "cell 2: SystemExit: 1"),
+    ("kills-runner.ipynb", "crashed", "the run stopped in cell 2"),
+])
+def test_a_runaway_submission_is_scored_on_what_it_answered_before(graded, file, status, words):
+    row = graded["rows"][file]
+    assert row["status"] == status
+    assert words in row["reason"]
+    assert row["tau"] == "2"
+
+
+def test_a_cell_after_an_interrupted_loop_or_a_memory_error_still_counts(graded):
+    assert graded["rows"]["loop.ipynb"]["wn"] == "2"
+    assert graded["rows"]["memory.ipynb"]["wn"] == "2"
+    assert graded["rows"]["sys-exit.ipynb"]["wn"] == "2"
+    assert graded["rows"]["os-exit.ipynb"]["wn"] == "0"
+
+
+def test_an_import_error_costs_only_what_it_breaks(graded):
+    row = graded["rows"]["import-error.ipynb"]
+    assert row["status"] == "error"
+    assert "cell 1: ModuleNotFoundError: No module named 'nonexistent_module'" in row["reason"]
+    assert points(row) == 12
+
+
+def test_missing_answers_are_named(graded):
+    row = graded["rows"]["missing.ipynb"]
+    assert points(row) == 2
+    assert "no answer: pole, wn, zeta, damping, G, analog, e_b" in row["reason"]
+
+
+@pytest.mark.parametrize("file, words", [("not-json.ipynb", "not a readable notebook"),
+                                         ("empty.ipynb", "empty file")])
+def test_a_file_that_is_not_a_notebook_gets_a_row(graded, file, words):
+    row = graded["rows"][file]
+    assert (row["status"], points(row)) == ("invalid", 0)
+    assert words in row["reason"]
+
+
+@needs_isolation
+def test_a_submission_cannot_read_the_key_or_the_source(graded):
+    row = graded["rows"]["reads-key.ipynb"]
+    assert points(row) == 0
+    assert row["status"] == "ok"
+
+
+def test_monkeypatching_the_checks_in_the_kernel_changes_nothing(graded):
+    assert points(graded["rows"]["monkeypatch.ipynb"]) == 0
+
+
+def test_a_forged_answer_record_is_ignored(graded):
+    assert points(graded["rows"]["forged-record.ipynb"]) == 0
+
+
+@needs_isolation
+def test_a_submission_cannot_disturb_the_others_or_outlive_its_run(graded):
+    assert graded["rows"]["sabotage.ipynb"]["file"]
+    assert points(graded["rows"]["solution.ipynb"]) == 12
+    left = [pid for pid, uid in sandbox._processes()
+            if sandbox.FIRST_UID <= uid < sandbox.FIRST_UID + 1000]
+    assert left == []
+
+
+# ---------------------------------------------------------------- small pieces
+
+
+def test_the_instructor_examples_hold():
+    import doctest
+    for module in (grade, sandbox, source):
+        assert doctest.testmod(module).failed == 0
+
+
+def test_files_others_can_read_are_reported(tmp_path):
+    import tempfile
+    shared = Path(tempfile.mkdtemp())
+    try:
+        shared.chmod(0o755)
+        (shared / "key.json").write_text("{}")
+        (shared / "key.json").chmod(0o644)
+        assert sandbox.readable_by_others(shared / "key.json")
+        (shared / "key.json").chmod(0o600)
+        assert not sandbox.readable_by_others(shared / "key.json")
+    finally:
+        shutil.rmtree(shared)
+    assert not sandbox.readable_by_others(tmp_path)   # pytest's base is private
+
+
+def test_a_csv_field_cannot_become_a_spreadsheet_formula(tmp_path):
+    row = grade.Row("=HYPERLINK(1).ipynb", {"tau": 1.0}, 2.0, "error", "-1+1 cell", {})
+    grade.write_csv([row], ["tau"], tmp_path / "g.csv")
+    text = (tmp_path / "g.csv").read_text()
+    assert "'=HYPERLINK" in text and "'-1+1 cell" in text
