@@ -16,6 +16,7 @@ import pint
 import pytest
 from scipy.integrate import solve_ivp
 
+from helpers import approx
 from ctrlmodels.electrical import (
     ActiveLowPass,
     Differentiator,
@@ -33,11 +34,6 @@ from ctrlmodels.electrical import (
 ureg = pint.UnitRegistry()
 
 S_POINTS = [1j, 100j, 1.3e3j, 1e5j, -50 + 300j, 2e3 - 10j, 0.5, -3e4 + 1j]
-
-
-def approx(expected, rtol):
-    """pytest.approx with a purely relative tolerance (no hidden abs=1e-12)."""
-    return pytest.approx(expected, rel=rtol, abs=0)
 
 
 def assert_frequency_response(G, expected, rtol=1e-10):

@@ -33,6 +33,7 @@ import pytest
 import sympy
 from scipy.integrate import cumulative_simpson, solve_ivp
 
+from helpers import approx, assert_response_matches, same
 from ctrlmodels.electromechanical import (
     FAIR_INDUCTANCE_RATIO,
     DCMotor,
@@ -45,11 +46,6 @@ from ctrlmodels.electromechanical import (
 ureg = pint.UnitRegistry()
 
 S_POINTS = [1j, 30j, 1e3j, 4e4j, -10 + 200j, -500 + 3e3j, 0.5, 1e5 - 7j]
-
-
-def approx(expected, rtol):
-    """pytest.approx with a purely relative tolerance (no hidden abs=1e-12)."""
-    return pytest.approx(expected, rel=rtol, abs=0)
 
 
 def assert_frequency_response(G, expected, rtol=1e-10):
@@ -74,15 +70,6 @@ def integrate(rhs, x0, timepts, rtol=1e-12, atol=1e-15, steps_per_sample=1):
                     max_step=steps_per_sample * (timepts[1] - timepts[0]))
     assert sol.success
     return sol.y
-
-
-def assert_response_matches(actual, expected, rtol=1e-6, atol=1e-9):
-    scale = np.max(np.abs(expected))
-    np.testing.assert_allclose(actual, expected, rtol=rtol, atol=atol * scale)
-
-
-def same(expected, actual) -> bool:
-    return sympy.simplify(expected - actual) == 0
 
 
 def quadratic_roots(a2, a1, a0):

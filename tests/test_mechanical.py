@@ -28,6 +28,7 @@ import pytest
 import sympy
 from scipy.integrate import solve_ivp
 
+from helpers import approx, assert_response_matches, same
 from ctrlmodels.mechanical import (
     LEVER_CLASSES,
     GearPair,
@@ -41,11 +42,6 @@ from ctrlmodels.mechanical import (
 S_POINTS = [1j, 4j, 0.3 + 2j, -1 + 4.5j, 30j, -7 + 0.5j, 0.5, 100 - 3j]
 
 
-def approx(expected, rtol):
-    """pytest.approx with a purely relative tolerance (no hidden abs=1e-12)."""
-    return pytest.approx(expected, rel=rtol, abs=0)
-
-
 def assert_frequency_response(G, expected, rtol=1e-10):
     for point in S_POINTS:
         assert complex(G(point)) == approx(complex(expected(point)), rtol), point
@@ -57,15 +53,6 @@ def integrate(rhs, x0, timepts, rtol=1e-12, atol=1e-15):
                     rtol=rtol, atol=atol, max_step=timepts[1] - timepts[0])
     assert sol.success
     return sol.y
-
-
-def assert_response_matches(actual, expected, rtol=1e-6, atol=1e-9):
-    scale = np.max(np.abs(expected))
-    np.testing.assert_allclose(actual, expected, rtol=rtol, atol=atol * scale)
-
-
-def same(expected, actual) -> bool:
-    return sympy.simplify(expected - actual) == 0
 
 
 # ================================================================ mass-spring-damper
