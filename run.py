@@ -50,7 +50,8 @@ def ensure_environment() -> Path:
 def main(argv: list[str]) -> int:
     task, *extra = argv or ["help"]
     tasks = {
-        "lab": ["-m", "jupyter", "lab", "--notebook-dir", str(ROOT / "notebooks")],
+        "lab": ["-m", "jupyter", "lab", "--notebook-dir", str(ROOT / "notebooks"),
+                *(["--allow-root"] if hasattr(os, "geteuid") and os.geteuid() == 0 else [])],
         "test": ["-m", "pytest"],
         "execute": [str(ROOT / "tools" / "execute_notebooks.py")],
         "bench": [str(ROOT / "benchmarks" / "run_all.py")],

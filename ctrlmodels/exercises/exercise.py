@@ -21,12 +21,16 @@ CHECKS = (Numeric, Symbolic, Choice)
 
 def markdown_to_html(text: str) -> str:
     """The little markdown a prompt uses (paragraphs, ``**bold**``, ``*em*``, `` `code` ``,
-    ``$math$``) as HTML for a jupyterquiz question, which MathJax typesets on the page."""
+    ``$math$``) as HTML for a jupyterquiz question.
+
+    Math becomes plain Unicode text (:func:`latex_to_text`): a quiz is HTML set by
+    script, which neither JupyterLab nor every static page typesets.
+    """
     parts = re.split(r"(\$\$.+?\$\$|\$.+?\$)", text, flags=re.S)
     out = []
     for i, part in enumerate(parts):
-        if i % 2:                                   # math: left for MathJax, only escaped
-            out.append(html.escape(part, quote=False))
+        if i % 2:                       # math as plain text: typeset nowhere, read everywhere
+            out.append(html.escape(latex_to_text(part.strip("$")), quote=False))
             continue
         part = html.escape(part, quote=False)
         part = re.sub(r"`([^`]+)`", r"<code>\1</code>", part)
@@ -35,6 +39,39 @@ def markdown_to_html(text: str) -> str:
         out.append(part)
     paragraphs = re.split(r"\n\s*\n", "".join(out).strip())
     return "<br><br>".join(p.replace("\n", " ") for p in paragraphs)
+
+
+_SYMBOLS = {r"\omega": "ω", r"\Omega": "Ω", r"\zeta": "ζ", r"\tau": "τ", r"\theta": "θ",
+            r"\Theta": "Θ", r"\mu": "µ", r"\pi": "π", r"\lambda": "λ", r"\Lambda": "Λ",
+            r"\sigma": "σ", r"\alpha": "α", r"\cdot": "·", r"\times": "×", r"\approx": "≈",
+            r"\leftrightarrow": "↔", r"\to": "→", r"\infty": "∞", r"\pm": "±", r"\,": " ",
+            r"\;": " ", r"\ ": " ", r"\degree": "°", r"\circ": "°", r"\%": "%"}
+_SUBSCRIPTS = str.maketrans("0123456789aehijklmnoprstuvx", "₀₁₂₃₄₅₆₇₈₉ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓ")
+_SUPERSCRIPTS = str.maketrans("0123456789-+n", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺ⁿ")
+
+
+def latex_to_text(math: str) -> str:
+    """Simple inline LaTeX as Unicode text.
+
+    ``\\omega_n^2`` -> ``ωₙ²``, ``\\frac{a}{b}`` -> ``a/b``, ``\\sqrt{x}`` -> ``√(x)``.
+    """
+    text = math
+    for _ in range(3):
+        text = re.sub(r"\\frac\{([^{}]*)\}\{([^{}]*)\}", r"(\1)/(\2)", text)
+        text = re.sub(r"\\sqrt\{([^{}]*)\}", r"√(\1)", text)
+        text = re.sub(r"\\(?:mathrm|text|operatorname)\{([^{}]*)\}", r"\1", text)
+    for command, symbol in sorted(_SYMBOLS.items(), key=lambda kv: -len(kv[0])):
+        text = text.replace(command, symbol)
+
+    def sub(match):
+        body = match.group(1) or match.group(2)
+        table = _SUBSCRIPTS if match.group(0)[0] == "_" else _SUPERSCRIPTS
+        converted = body.translate(table)
+        same = converted == body
+        return (("_" if match.group(0)[0] == "_" else "^") + body) if same else converted
+    text = re.sub(r"[_^](?:\{([^{}]*)\}|(\w))", sub, text)
+    text = re.sub(r"\(([A-Za-z0-9.]+)\)/\(([A-Za-z0-9.]+)\)", r"\1/\2", text)
+    return text.replace("{", "").replace("}", "").replace("\\", "")
 
 
 class Exercise:

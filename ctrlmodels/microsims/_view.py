@@ -102,6 +102,7 @@ def new_figure(figsize, use_ipympl: bool | None = None) -> Figure:
         use_ipympl = _IpymplCanvas is not None
     if use_ipympl:
         canvas = FastCanvas(fig)
+        canvas.layout = widgets.Layout(flex="0 0 auto")   # never squeezed by a neighbour
         with warnings.catch_warnings():     # ipympl 0.10's toolbar trips a traitlets notice
             warnings.filterwarnings("ignore", "Passing unrecognized arguments",
                                     DeprecationWarning)
@@ -329,3 +330,9 @@ def float_slider(description: str, value: float, low: float, high: float, step: 
                                description=description, continuous_update=True,
                                style={"description_width": "initial"},
                                layout=widgets.Layout(width="330px"))
+
+
+def side_by_side(*children: widgets.Widget) -> widgets.Box:
+    """A row that wraps when the notebook is too narrow, instead of squeezing the figure."""
+    return widgets.HBox(list(children), layout=widgets.Layout(flex_flow="row wrap",
+                                                               align_items="flex-start"))

@@ -25,8 +25,8 @@ from ..analogies import analog, analog_signal, mapping_rows
 from ..electrical import ParallelRLC, SeriesRLC
 from ..mechanical import MassSpringDamper
 from ._view import (Blitter, MicrosimView, float_slider, html_table, is_widget_canvas,
-                    keep_or_rescale, log_slider, new_figure, nice_ceiling, static_panel,
-                    time_unit)
+                    keep_or_rescale, log_slider, new_figure, nice_ceiling, side_by_side,
+                    static_panel, time_unit)
 from .msd_simulator import MassSpringDrawing
 
 MASS = 1.0                     # [kg]; ωn and ζ set b and k
@@ -337,7 +337,7 @@ class AnalogComparison(MicrosimView):
         toggles = widgets.HBox([self.show_mechanical, self.show_electrical])
         controls = widgets.VBox([self.analogy_buttons, *self.sliders.values(), buttons,
                                  toggles, widgets.HBox([self.play, self.frame_slider])])
-        return widgets.VBox([canvas, widgets.HBox([controls, self.panel_html])])
+        return widgets.VBox([canvas, side_by_side(controls, self.panel_html)])
 
     def __repr__(self) -> str:
         r = self.response_data

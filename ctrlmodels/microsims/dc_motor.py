@@ -22,7 +22,8 @@ from scipy.integrate import cumulative_trapezoid
 from .. import analysis
 from ..electromechanical import DCMotor
 from ._view import (Blitter, MicrosimView, float_slider, html_table, is_widget_canvas,
-                    keep_or_rescale, new_figure, nice_ceiling, static_panel, time_unit)
+                    keep_or_rescale, new_figure, nice_ceiling, side_by_side, static_panel,
+                    time_unit)
 
 DEFAULTS = {"V": 12.0, "J": 0.01, "Ra": 1.0, "Kt": 0.05}
 RANGES = {"V": (0.0, 24.0), "J": (0.001, 0.1), "Ra": (0.5, 5.0), "Kt": (0.01, 0.1)}
@@ -362,7 +363,7 @@ class DCMotorSimulator(MicrosimView):
         buttons = widgets.HBox([self.voltage_button, self.load_button, self.la_toggle])
         controls = widgets.VBox([*self.sliders.values(), buttons,
                                  widgets.HBox([self.play, self.frame_slider])])
-        return widgets.VBox([canvas, widgets.HBox([controls, self.readout_html])])
+        return widgets.VBox([canvas, side_by_side(controls, self.readout_html)])
 
     def __repr__(self) -> str:
         v = self.slider_values()

@@ -18,8 +18,8 @@ from matplotlib.patches import FancyArrow, Rectangle
 from .. import analysis
 from ..mechanical import MassSpringDamper
 from ._view import (REGIME_COLORS, Blitter, MicrosimView, eng, float_slider, html_table,
-                    is_widget_canvas, keep_or_rescale, new_figure, nice_ceiling, static_panel,
-                    time_unit)
+                    is_widget_canvas, keep_or_rescale, new_figure, nice_ceiling, side_by_side,
+                    static_panel, time_unit)
 
 DEFAULTS = {"m": 2.0, "b": 4.0, "k": 50.0}
 RANGES = {"m": (0.5, 10.0), "b": (0.0, 20.0), "k": (10.0, 200.0)}   # kg, N·s/m, N/m
@@ -300,7 +300,7 @@ class MSDSimulator(MicrosimView):
         buttons = widgets.HBox([self.step_button, self.impulse_button, self.reset_button])
         player = widgets.HBox([self.play, self.frame_slider])
         controls = widgets.VBox([*self.sliders.values(), buttons, player])
-        return widgets.VBox([canvas, widgets.HBox([controls, self.readout_html])])
+        return widgets.VBox([canvas, side_by_side(controls, self.readout_html)])
 
     def __repr__(self) -> str:
         r = self.response_data

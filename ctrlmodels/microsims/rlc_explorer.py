@@ -21,7 +21,8 @@ from matplotlib.lines import Line2D
 from .. import analysis
 from ..electrical import SeriesRLC
 from ._view import (REGIME_COLORS, Blitter, MicrosimView, eng, html_table, is_widget_canvas,
-                    log_slider, new_figure, nice_ceiling, static_panel, time_unit)
+                    log_slider, new_figure, nice_ceiling, side_by_side, static_panel,
+                    time_unit)
 
 DEFAULTS = {"R": 100.0, "L": 0.1, "C": 10e-6}
 RANGES = {"R": (1.0, 1000.0), "L": (1e-3, 1.0), "C": (0.1e-6, 100e-6)}  # SI units
@@ -232,7 +233,7 @@ class RLCExplorer(MicrosimView):
                              layout=widgets.Layout(margin="0 0 0 12px"))
         controls = widgets.HBox([widgets.VBox(list(self.sliders.values())),
                                  widgets.VBox([self.reset_button, self.pole_toggle])])
-        return widgets.VBox([widgets.HBox([canvas, panel]), controls])
+        return widgets.VBox([side_by_side(canvas, panel), controls])
 
     def __repr__(self) -> str:
         r = self.response_data
@@ -277,11 +278,12 @@ def schematic_svg(model: SeriesRLC) -> str:
     if _SCHEMATIC_TEMPLATE is None:
         drawing = schemdraw.Drawing(canvas="svg", show=False)
         drawing.config(unit=2.5, fontsize=13, lw=1.3)
-        drawing.add(elm.SourceV().up().label("v_in (1 V step)", loc="bot"))
+        drawing.add(elm.SourceV().up().label("v_in: 1 V step", loc="top"))
         drawing.add(elm.Resistor().right().label("R = @R@"))
-        drawing.add(elm.Inductor().down().label("L = @L@", loc="bot"))
+        drawing.add(elm.Inductor().down().label("L = @L@", loc="top"))
         drawing.add(elm.Capacitor().left().label("C = @C@", loc="bot").label("+  v_C  −"))
         svg = drawing.get_imagedata("svg").decode()
-        _SCHEMATIC_TEMPLATE = svg.replace("<svg ", '<svg style="width:260px;height:auto" ', 1)
+        _SCHEMATIC_TEMPLATE = svg.replace(
+            "<svg ", '<svg style="width:260px;height:auto;overflow:visible;margin-left:48px" ', 1)
     return (_SCHEMATIC_TEMPLATE.replace("@R@", eng(model.R, "Ω"))
             .replace("@L@", eng(model.L, "H")).replace("@C@", eng(model.C, "F")))
