@@ -102,7 +102,9 @@ def new_figure(figsize, use_ipympl: bool | None = None) -> Figure:
         use_ipympl = _IpymplCanvas is not None
     if use_ipympl:
         canvas = FastCanvas(fig)
-        canvas.layout = widgets.Layout(flex="0 0 auto")   # never squeezed by a neighbour
+        # ipympl sizes its canvas from _size, which it sets only when the canvas itself
+        # is displayed; inside a Box it must be set here or the figure shows 0 px high
+        canvas._size = (fig.bbox.width, fig.bbox.height)
         with warnings.catch_warnings():     # ipympl 0.10's toolbar trips a traitlets notice
             warnings.filterwarnings("ignore", "Passing unrecognized arguments",
                                     DeprecationWarning)
