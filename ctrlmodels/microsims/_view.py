@@ -86,6 +86,17 @@ if _IpymplCanvas is not None:
             self._png_is_old = False
             return fast_png(output.view(np.uint8).reshape((*output.shape, 4)))
 
+        def send_binary(self, data):
+            # Before a browser connects, ipympl keeps a picture of the figure in
+            # _data_url for the browser to start from, but stores it without the
+            # "data:image/png;base64," prefix, so the browser's first image is broken
+            # and the diffs that follow land on an empty canvas.
+            if self.syncing_data_url:
+                frame = self._last_buff.view(np.uint8).reshape((*self._last_buff.shape, 4))
+                self._data_url = ("data:image/png;base64,"
+                                  + base64.b64encode(fast_png(frame)).decode("ascii"))
+            self.send({"data": '{"type": "binary"}'}, buffers=[data])
+
 REGIME_COLORS = {"overdamped": "#1f77b4", "critically damped": "#2ca02c",
                  "underdamped": "#ff7f0e", "undamped": "#d62728"}
 
