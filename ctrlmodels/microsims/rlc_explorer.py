@@ -280,10 +280,10 @@ def schematic_svg(model: SeriesRLC) -> str:
         drawing.config(unit=2.5, fontsize=13, lw=1.3)
         drawing.add(elm.SourceV().up().label("v_in: 1 V step", loc="top"))
         drawing.add(elm.Resistor().right().label("R = @R@"))
-        drawing.add(elm.Inductor().down().label("L = @L@", loc="top"))
+        drawing.add(elm.Inductor().down().label("L = @L@", loc="bot"))
         drawing.add(elm.Capacitor().left().label("C = @C@", loc="bot").label("+  v_C  −"))
         svg = drawing.get_imagedata("svg").decode()
         _SCHEMATIC_TEMPLATE = svg.replace(
-            "<svg ", '<svg style="width:260px;height:auto;overflow:visible;margin-left:48px" ', 1)
+            "<svg ", '<svg style="width:380px;height:auto;overflow:visible" ', 1)
     return (_SCHEMATIC_TEMPLATE.replace("@R@", eng(model.R, "Ω"))
             .replace("@L@", eng(model.L, "H")).replace("@C@", eng(model.C, "F")))
