@@ -309,6 +309,19 @@ class MicrosimView:
 
     FRAMES = 121          # animation frames over the plotted span (animated microsims)
 
+    def _make_player(self) -> None:
+        """A Play control and a frame slider, linked in the browser, showing frames."""
+        self.play = widgets.Play(min=0, max=self.FRAMES - 1, interval=40, description="Play")
+        self.frame_slider = widgets.IntSlider(min=0, max=self.FRAMES - 1, description="frame",
+                                              readout=False)
+        widgets.jslink((self.play, "value"), (self.frame_slider, "value"))
+        self.frame_slider.observe(lambda change: self.show_frame(change["new"]), names="value")
+
+    def _play_from_start(self, playing: bool = True) -> None:
+        self.play.playing = False
+        self.play.value = 0
+        self.play.playing = playing
+
     def frame_index(self, frame: int) -> int:
         """The sample of the response shown at animation frame ``frame``."""
         return round(frame * (len(self.response_data.timepts) - 1) / (self.FRAMES - 1))

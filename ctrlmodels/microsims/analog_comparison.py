@@ -133,10 +133,7 @@ class AnalogComparison(MicrosimView):
         self.impulse_button = widgets.Button(description="Impulse both", icon="bolt")
         self.show_mechanical = widgets.ToggleButton(value=True, description="mechanical x(t)")
         self.show_electrical = widgets.ToggleButton(value=True, description="electrical")
-        self.play = widgets.Play(min=0, max=FRAMES - 1, interval=40, description="Play")
-        self.frame_slider = widgets.IntSlider(min=0, max=FRAMES - 1, description="frame",
-                                              readout=False)
-        widgets.jslink((self.play, "value"), (self.frame_slider, "value"))
+        self._make_player()
         self.panel_html = widgets.HTMLMath()
         self.excitation = "step"
         self.frame = FRAMES - 1
@@ -151,7 +148,6 @@ class AnalogComparison(MicrosimView):
         self.impulse_button.on_click(lambda _: self.apply("impulse"))
         for toggle in (self.show_mechanical, self.show_electrical):
             toggle.observe(lambda _: self._on_visibility(), names="value")
-        self.frame_slider.observe(lambda c: self.show_frame(c["new"]), names="value")
 
     # ------------------------------------------------------------------ figure
     def _build_figure(self, use_ipympl):
@@ -232,9 +228,7 @@ class AnalogComparison(MicrosimView):
         self.excitation = excitation
         self.frame = 0
         self._render()
-        self.play.playing = False
-        self.play.value = 0
-        self.play.playing = True
+        self._play_from_start()
 
     def _on_slider(self, change=None):
         if not self._held:

@@ -196,10 +196,7 @@ class DCMotorSimulator(MicrosimView):
                                               tooltip="include or neglect the armature inductance")
         self.voltage_button = widgets.Button(description="Step voltage", icon="bolt")
         self.load_button = widgets.Button(description="Load-torque step", icon="weight-hanging")
-        self.play = widgets.Play(min=0, max=FRAMES - 1, interval=40, description="Play")
-        self.frame_slider = widgets.IntSlider(min=0, max=FRAMES - 1, description="frame",
-                                              readout=False)
-        widgets.jslink((self.play, "value"), (self.frame_slider, "value"))
+        self._make_player()
         self.readout_html = widgets.HTML()
         self.scenario = "voltage"
         self.frame = FRAMES - 1
@@ -211,7 +208,6 @@ class DCMotorSimulator(MicrosimView):
         self.la_toggle.observe(lambda change: self.set_inductance(change["new"]), names="value")
         self.voltage_button.on_click(lambda _: self.apply("voltage"))
         self.load_button.on_click(lambda _: self.apply("load"))
-        self.frame_slider.observe(lambda change: self.show_frame(change["new"]), names="value")
 
     # ------------------------------------------------------------------ figure
     def _build_figure(self, use_ipympl):
@@ -255,9 +251,7 @@ class DCMotorSimulator(MicrosimView):
         self.scenario = scenario
         self.frame = 0
         self._render()
-        self.play.playing = False
-        self.play.value = 0
-        self.play.playing = True
+        self._play_from_start()
 
     def _on_slider(self, change=None):
         if not self._held:

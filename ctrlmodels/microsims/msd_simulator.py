@@ -171,11 +171,7 @@ class MSDSimulator(MicrosimView):
         self.impulse_button = widgets.Button(description="Impulse", icon="bolt",
                                              tooltip=f"Strike the mass with {IMPULSE:g} N·s")
         self.reset_button = widgets.Button(description="Reset position", icon="undo")
-        self.play = widgets.Play(min=0, max=FRAMES - 1, step=1, interval=40, value=0,
-                                 description="Play")
-        self.frame_slider = widgets.IntSlider(min=0, max=FRAMES - 1, value=0,
-                                              description="frame", readout=False)
-        widgets.jslink((self.play, "value"), (self.frame_slider, "value"))
+        self._make_player()
         self.readout_html = widgets.HTML()
         self.excitation = "step"
         self._span = self._x_limit = self._v_limit = None
@@ -187,7 +183,6 @@ class MSDSimulator(MicrosimView):
         self.step_button.on_click(lambda _: self.apply("step"))
         self.impulse_button.on_click(lambda _: self.apply("impulse"))
         self.reset_button.on_click(lambda _: self.reset())
-        self.frame_slider.observe(lambda change: self.show_frame(change["new"]), names="value")
 
     # ------------------------------------------------------------------ figure
     def _build_figure(self, use_ipympl):
@@ -219,20 +214,14 @@ class MSDSimulator(MicrosimView):
         self.excitation = excitation
         self.frame = 0
         self._render(self.model)
-        self._restart_play()
+        self._play_from_start()
 
     def reset(self) -> None:
         """Put the mass back at rest at x = 0, with no force."""
         self.excitation = "rest"
         self.frame = 0
         self._render(self.model)
-        self.play.playing = False
-        self.play.value = 0
-
-    def _restart_play(self):
-        self.play.playing = False
-        self.play.value = 0
-        self.play.playing = True
+        self._play_from_start(playing=False)
 
     def _on_slider(self, change=None):
         if not self._held:
