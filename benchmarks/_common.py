@@ -63,3 +63,25 @@ def benchmark_microsim(title: str, factory, walk, set_values, baseline, animated
                                "+ PNG frame for the browser": lambda v: live.show_frame(v["frame"]),
                                BASELINE: baseline}, steps)
     report(f"{title}, {len(steps)} animation frames", played, BASELINE)
+
+
+def interactive_baseline(function, controls: dict):
+    """``ipywidgets.interactive(function, **controls)``, driven by setting its sliders.
+
+    Returns ``move(values)``, which sets each control to ``values[name]``; only the
+    controls that change fire the function.  Outside a kernel the interactive's
+    Output widget prints terminal escapes, which are discarded.
+    """
+    import contextlib
+    import io
+
+    import ipywidgets as widgets
+
+    with contextlib.redirect_stdout(io.StringIO()):
+        box = widgets.interactive(function, **controls)
+
+    def move(values):
+        with contextlib.redirect_stdout(io.StringIO()):
+            for slider, name in zip(box.kwargs_widgets, controls, strict=True):
+                slider.value = values[name]
+    return move

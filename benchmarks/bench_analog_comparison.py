@@ -9,8 +9,6 @@ as the inline backend does (``print_figure``, ``bbox_inches="tight"``).
 
 from __future__ import annotations
 
-import contextlib
-import io
 import sys
 from pathlib import Path
 
@@ -28,7 +26,7 @@ from ctrlmodels.microsims.analog_comparison import FRAMES, RANGES  # noqa: E402
 from ctrlmodels.microsims.msd_simulator import MassSpringDrawing  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).parent))
-from _common import benchmark_microsim  # noqa: E402
+from _common import benchmark_microsim, interactive_baseline  # noqa: E402
 
 MOVES = 120
 
@@ -65,14 +63,7 @@ def baseline_widget():
     controls = {"wn": widgets.FloatSlider(value=5, min=1, max=20),
                 "zeta": widgets.FloatSlider(value=0.2, min=0, max=2, step=0.01),
                 "frame": widgets.IntSlider(value=60, min=0, max=FRAMES - 1)}
-    with contextlib.redirect_stdout(io.StringIO()):
-        box = widgets.interactive(naive_plot, **controls)
-
-    def move(values):
-        with contextlib.redirect_stdout(io.StringIO()):
-            for slider, name in zip(box.kwargs_widgets, controls, strict=True):
-                slider.value = values[name]
-    return move
+    return interactive_baseline(naive_plot, controls)
 
 
 def main() -> None:

@@ -13,8 +13,6 @@ against the naive baseline, measured in the same run.
 
 from __future__ import annotations
 
-import contextlib
-import io
 import sys
 from pathlib import Path
 
@@ -30,7 +28,7 @@ from ctrlmodels.microsims import DCMotorSimulator  # noqa: E402
 from ctrlmodels.microsims.dc_motor import FRAMES, RANGES, MotorDrawing, motor  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).parent))
-from _common import benchmark_microsim  # noqa: E402
+from _common import benchmark_microsim, interactive_baseline  # noqa: E402
 
 MOVES = 120
 
@@ -71,14 +69,7 @@ def baseline_widget():
                 "Ra": widgets.FloatSlider(value=1.0, min=0.5, max=5, step=0.01),
                 "Kt": widgets.FloatSlider(value=0.05, min=0.01, max=0.1, step=0.001),
                 "frame": widgets.IntSlider(value=60, min=0, max=FRAMES - 1)}
-    with contextlib.redirect_stdout(io.StringIO()):
-        box = widgets.interactive(naive_plot, **controls)
-
-    def move(values):
-        with contextlib.redirect_stdout(io.StringIO()):
-            for slider, name in zip(box.kwargs_widgets, controls, strict=True):
-                slider.value = values[name]
-    return move
+    return interactive_baseline(naive_plot, controls)
 
 
 def main() -> None:

@@ -15,8 +15,6 @@ Prints medians and 90th percentiles [ms] and the ratios of medians.
 
 from __future__ import annotations
 
-import contextlib
-import io
 import sys
 from pathlib import Path
 
@@ -35,7 +33,7 @@ from ctrlmodels.microsims.msd_simulator import FRAMES, RANGES, STEP_FORCE  # noq
 from ctrlmodels.microsims.msd_simulator import MassSpringDrawing  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).parent))
-from _common import benchmark_microsim  # noqa: E402
+from _common import benchmark_microsim, interactive_baseline  # noqa: E402
 
 MOVES = 150
 
@@ -75,14 +73,7 @@ def baseline_widget():
                 "b": widgets.FloatSlider(value=4.0, min=0, max=20),
                 "k": widgets.FloatSlider(value=50.0, min=10, max=200),
                 "frame": widgets.IntSlider(value=0, min=0, max=FRAMES - 1)}
-    with contextlib.redirect_stdout(io.StringIO()):
-        box = widgets.interactive(naive_plot, **controls)
-
-    def move(values):
-        with contextlib.redirect_stdout(io.StringIO()):   # Output widget escapes, outside a kernel
-            for slider, name in zip(box.kwargs_widgets, controls, strict=True):
-                slider.value = values[name]
-    return move
+    return interactive_baseline(naive_plot, controls)
 
 
 def main() -> None:

@@ -20,8 +20,6 @@ Prints medians and 90th percentiles [ms] and the ratio of medians.
 
 from __future__ import annotations
 
-import contextlib
-import io
 import math
 import sys
 from pathlib import Path
@@ -40,7 +38,7 @@ from ctrlmodels.microsims import RLCExplorer  # noqa: E402
 from ctrlmodels.microsims.rlc_explorer import RANGES  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).parent))
-from _common import benchmark_microsim  # noqa: E402
+from _common import benchmark_microsim, interactive_baseline  # noqa: E402
 
 MOVES = 200
 
@@ -76,16 +74,7 @@ def naive_plot(R: float, L: float, C: float) -> None:
 def baseline_widget():
     sliders = {name: widgets.FloatLogSlider(value=value, min=-7, max=4)
                for name, value in {"R": 100.0, "L": 0.1, "C": 10e-6}.items()}
-    with contextlib.redirect_stdout(io.StringIO()):
-        box = widgets.interactive(naive_plot, **sliders)
-
-    def move(values):
-        # only the slider that moved fires; outside a kernel the Output widget
-        # prints terminal escapes, which are discarded
-        with contextlib.redirect_stdout(io.StringIO()):
-            for slider, name in zip(box.kwargs_widgets, ("R", "L", "C"), strict=True):
-                slider.value = values[name]
-    return move
+    return interactive_baseline(naive_plot, sliders)
 
 
 def main() -> None:
