@@ -97,6 +97,7 @@ class Model:
         return {name: getattr(self, name) for name in self.parameters()}
 
     def symbols(self) -> dict[str, object]:
-        """Name -> positive sympy symbol of each parameter (names equal fields)."""
+        """Name -> sympy symbol of each parameter (names equal fields), with the
+        assumption its rule gives: positive, or nonnegative where 0 is legal."""
         from .derivation import parameter_symbols
         return parameter_symbols(type(self))

@@ -152,6 +152,10 @@ def test_static_view_has_picture_and_animation(sim):
     assert "data:image/png;base64," in html and "<script" in html
 
 
-def test_response_function_needs_no_widgets():
+def test_undamped_force_current_analog_leaves_the_resistor_out():
+    # b = 0 maps to 1/R = 0: an open resistor, and the LC tank still matches the mass
     r = analog_responses(2.0, 0.0, "force-current")
-    assert r.mechanical.b == 0 and r.electrical.R == math.inf or r.electrical.R > 0
+    assert r.mechanical.b == 0
+    assert r.electrical.R == math.inf
+    expected = integrate_mass(2.0, 0.0, r.timepts)
+    assert np.allclose(r.y, expected, atol=1e-8)

@@ -13,6 +13,7 @@ import dataclasses
 import ipywidgets as widgets
 import numpy as np
 from matplotlib.animation import FuncAnimation
+from matplotlib.figure import Figure
 from matplotlib.patches import FancyArrow, Rectangle
 
 from .. import analysis
@@ -298,8 +299,6 @@ class MSDSimulator(MicrosimView):
 
     def animation_html(self, frames: int = 40) -> str:
         """The motion of the mass as a JavaScript animation that plays without a kernel."""
-        from matplotlib.figure import Figure
-
         fig = Figure(figsize=(4.2, 1.9), dpi=72)
         drawing = MassSpringDrawing(fig.add_axes((0, 0, 1, 0.86)))
         label = fig.text(0.02, 0.9, "", fontsize=9)
