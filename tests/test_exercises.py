@@ -557,6 +557,9 @@ def test_stored_quiz_embeds_every_question_and_fetches_nothing(stored_quiz_outpu
     embedded = re.search(rf"var questions{root}=(.*?);\n\nif \(typeof Question", js, re.S)
     assert json.loads(embedded.group(1)) == json.loads(json.dumps(exercise_set(key).to_quiz()))
     assert "fetch(" not in js and f"show_questions(questions{root}, {root})" in js
+    # jupyterquiz's 500 ms MathJax timer (which can load a MathJax from a CDN) is replaced
+    assert "Typeset the quiz when the page's MathJax is ready" in js
+    assert "cdn.jsdelivr.net" not in js and "force load MathJax" not in js
 
 
 QUIZ_IDS = """

@@ -16,6 +16,33 @@ from .symbolic import Symbolic
 
 _KEY = re.compile(r"[A-Za-z][A-Za-z0-9_-]*")
 _QUIZZES_SHOWN = collections.Counter()      # per set key, so every quiz on a page has its own id
+
+# jupyterquiz typesets a quiz 500 ms after its script runs.  On a static page whose
+# MathJax loads deferred, MathJax may not be ready by then: the script then fails on
+# ``version[0]``, or loads a second MathJax from a CDN over the page's own.  This
+# replacement waits for the page's MathJax, whenever it is ready.
+_JQ_TYPESET = re.compile(r"    // Trigger MathJax typesetting if available.*?"
+                         r"(?=    // if \(typeof MathJax)", re.S)
+_TYPESET_WHEN_READY = """    // Typeset the quiz when the page's MathJax is ready (ctrlmodels.exercises).
+    const typesetQuiz = () => {
+        const mathjax = globalThis.MathJax;
+        if (mathjax && mathjax.startup && mathjax.startup.promise) {
+            mathjax.startup.promise.then(() => mathjax.typesetPromise([container]));
+        } else if (mathjax && mathjax.Hub) {
+            mathjax.Hub.Queue(["Typeset", mathjax.Hub, container]);
+        }
+    };
+    if (document.readyState === "complete" || typeof addEventListener !== "function") {
+        typesetQuiz();
+    } else {
+        addEventListener("load", typesetQuiz);
+    }
+"""
+
+
+def typeset_when_ready(script: str) -> str:
+    """jupyterquiz's quiz script with its MathJax timer replaced (see ``_JQ_TYPESET``)."""
+    return _JQ_TYPESET.sub(lambda _: _TYPESET_WHEN_READY, script, count=1)
 CHECKS = (Numeric, Symbolic, Choice)
 
 
@@ -286,7 +313,11 @@ class ExerciseSet:
         quizzes this process has shown, so a notebook run top to bottom stores
         the same output every time (nbval compares it) while two quizzes on one
         page still differ.  The caller's ``random`` state is left as it was.
+        The quiz script waits for the page's MathJax before typesetting
+        (:func:`typeset_when_ready`).
         """
+        from IPython.display import HTML, Javascript, display
+        from IPython.utils.capture import capture_output
         from jupyterquiz import display_quiz
 
         options.setdefault("shuffle_answers", True)
@@ -295,9 +326,15 @@ class ExerciseSet:
         state = random.getstate()
         random.seed(f"ctrlmodels.exercises {self.key} {_QUIZZES_SHOWN[self.key]}")
         try:
-            display_quiz(questions, **options)
+            with capture_output(stdout=False, stderr=False) as captured:
+                display_quiz(questions, **options)
         finally:
             random.setstate(state)
+        for output in captured.outputs:
+            if "application/javascript" in output.data:
+                display(Javascript(typeset_when_ready(output.data["application/javascript"])))
+            else:
+                display(HTML(output.data["text/html"]))
 
     def _repr_markdown_(self) -> str:
         lines = [f"### {self.title}",
