@@ -12,6 +12,7 @@ from __future__ import annotations
 import base64
 import io
 import math
+import re
 import struct
 import sys
 import warnings
@@ -20,6 +21,7 @@ import zlib
 import ipywidgets as widgets
 import matplotlib
 import numpy as np
+from matplotlib.animation import FuncAnimation
 from matplotlib.figure import Figure
 
 _backend = dict.__getitem__(matplotlib.rcParams, "backend")
@@ -238,6 +240,30 @@ def time_unit(span: float) -> tuple[float, str]:
     return 1.0, "s"
 
 
+LIVE_NOTE = ("Drawn without a kernel, at the settings this cell starts with. To move the "
+             "sliders, run the notebook: locally with <code>python3 run.py lab</code>, or online "
+             "with the launch button (Binder, Colab, JupyterHub) at the top of the page.")
+
+
+_ANIMATION_ICONS = {"fa-fast-backward": "⇤", "fa-step-backward": "←",    # in common fonts
+                    "fa-play fa-flip-horizontal": "◀", "fa-pause": "‖", "fa-play": "▶",
+                    "fa-step-forward": "→", "fa-fast-forward": "⇥", "fa-minus": "−",
+                    "fa-plus": "+"}
+
+
+def kernel_free_animation(fig: Figure, draw, frames: int, interval_ms: int = 80) -> str:
+    """``draw(n)`` over ``frames`` frames as matplotlib's self-contained JavaScript player.
+
+    matplotlib's player takes its button icons from Font Awesome on a CDN; here they
+    are Unicode symbols, so the page loads nothing from elsewhere and works offline.
+    """
+    html = FuncAnimation(fig, draw, frames=frames, interval=interval_ms).to_jshtml(
+        default_mode="loop")
+    html = re.sub(r"<link[^>]*font-awesome[^>]*>", "", html)
+    return re.sub(r'<i class="fa ([a-z -]+)"></i>',
+                  lambda m: _ANIMATION_ICONS.get(m.group(1), m.group(0)), html)
+
+
 def static_panel(png: bytes, *html_parts: str) -> str:
     """A kernel-free rendering of a microsim: the figure beside its panels."""
     image = base64.b64encode(png).decode("ascii")
@@ -340,7 +366,9 @@ class MicrosimView:
             self.image.value = self.blitter.png()
 
     def _repr_mimebundle_(self, **kwargs):
-        bundle = {"text/plain": repr(self), "text/html": self.static_html()}
+        static = (f"<div class='microsim-static'>{self.static_html()}"
+                  f"<p class='microsim-live-note' style='font-size:13px'>{LIVE_NOTE}</p></div>")
+        bundle = {"text/plain": repr(self), "text/html": static}
         if self.image is None:
             self.blitter.full_redraw()               # the static render reset the canvas
         self._show()

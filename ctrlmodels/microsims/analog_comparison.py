@@ -16,7 +16,6 @@ import ipywidgets as widgets
 import numpy as np
 import schemdraw
 import schemdraw.elements as elm
-from matplotlib.animation import FuncAnimation
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
@@ -25,6 +24,7 @@ from ..analogies import analog, analog_signal, mapping_rows
 from ..electrical import ParallelRLC, SeriesRLC
 from ..mechanical import MassSpringDamper
 from ._view import (Blitter, MicrosimView, float_slider, html_table, is_widget_canvas,
+                    kernel_free_animation,
                     keep_or_rescale, log_slider, new_figure, nice_ceiling, side_by_side,
                     static_panel, time_unit)
 from .msd_simulator import MassSpringDrawing
@@ -358,8 +358,7 @@ class AnalogComparison(MicrosimView):
             label.set_text(f"{r.analogy}: t = {r.timepts[i]:.2f} s")
             return [*drawing.artists, bar, label]
 
-        return FuncAnimation(fig, draw, frames=frames, interval=80).to_jshtml(
-            default_mode="loop")
+        return kernel_free_animation(fig, draw, frames)
 
     def static_html(self) -> str:
         """The microsim as it stands, as HTML that needs no kernel: picture and animation."""

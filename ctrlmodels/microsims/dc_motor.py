@@ -14,7 +14,6 @@ import math
 
 import ipywidgets as widgets
 import numpy as np
-from matplotlib.animation import FuncAnimation
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle, FancyArrow, Rectangle
 from scipy.integrate import cumulative_trapezoid
@@ -22,6 +21,7 @@ from scipy.integrate import cumulative_trapezoid
 from .. import analysis
 from ..electromechanical import DCMotor
 from ._view import (Blitter, MicrosimView, float_slider, html_table, is_widget_canvas,
+                    kernel_free_animation,
                     keep_or_rescale, new_figure, nice_ceiling, side_by_side, static_panel,
                     time_unit)
 
@@ -383,8 +383,7 @@ class DCMotorSimulator(MicrosimView):
                            f"ω = {r.omega[i]:.4g} rad/s")
             return [*drawing.artists, label]
 
-        return FuncAnimation(fig, draw, frames=frames, interval=80).to_jshtml(
-            default_mode="loop")
+        return kernel_free_animation(fig, draw, frames)
 
     def static_html(self) -> str:
         """The microsim as it stands, as HTML that needs no kernel: picture and animation."""

@@ -12,13 +12,13 @@ import dataclasses
 
 import ipywidgets as widgets
 import numpy as np
-from matplotlib.animation import FuncAnimation
 from matplotlib.figure import Figure
 from matplotlib.patches import FancyArrow, Rectangle
 
 from .. import analysis
 from ..mechanical import MassSpringDamper
 from ._view import (REGIME_COLORS, Blitter, MicrosimView, eng, float_slider, html_table,
+                    kernel_free_animation,
                     is_widget_canvas, keep_or_rescale, new_figure, nice_ceiling, side_by_side,
                     static_panel, time_unit)
 
@@ -312,8 +312,7 @@ class MSDSimulator(MicrosimView):
             label.set_text(f"{r.excitation}: t = {r.timepts[i]:.2f} s, x = {r.x[i] * 100:.1f} cm")
             return [*drawing.artists, label]
 
-        animation = FuncAnimation(fig, draw, frames=frames, interval=80, blit=False)
-        return animation.to_jshtml(default_mode="loop")
+        return kernel_free_animation(fig, draw, frames)
 
     def static_html(self) -> str:
         """The microsim as it stands, as HTML that needs no kernel: picture and animation."""
