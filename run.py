@@ -4,6 +4,7 @@
     python3 run.py lab       open JupyterLab on notebooks/
     python3 run.py test      run every test: unit tests, doctests, nbval over every notebook
     python3 run.py execute   re-run the notebooks and store their outputs (for authors)
+    python3 run.py book      build the website (Jupyter Book) into book/_build/html
     python3 run.py bench     run the benchmarks
     python3 run.py assign instructor/sources/X.ipynb        student version + key (instructors)
     python3 run.py grade SUBMISSIONS --source instructor/sources/X.ipynb --out grades.csv
@@ -54,6 +55,7 @@ def main(argv: list[str]) -> int:
                 *(["--allow-root"] if hasattr(os, "geteuid") and os.geteuid() == 0 else [])],
         "test": ["-m", "pytest"],
         "execute": [str(ROOT / "tools" / "execute_notebooks.py")],
+        "book": [str(ROOT / "tools" / "build_book.py")],
         "bench": [str(ROOT / "benchmarks" / "run_all.py")],
         "assign": [str(ROOT / "instructor" / "assign.py")],
         "grade": [str(ROOT / "instructor" / "grade.py")],
@@ -61,8 +63,12 @@ def main(argv: list[str]) -> int:
     if task not in tasks:
         print(__doc__)
         return 0 if task in ("help", "-h", "--help") else 2
-    python = ensure_environment()
-    return subprocess.run([str(python), *tasks[task], *extra], cwd=ROOT).returncode
+    python = str(ensure_environment())
+    command = [python, *tasks[task], *extra]
+    if os.name == "posix":  # become the task, so that a signal to run.py reaches it
+        os.chdir(ROOT)
+        os.execv(python, command)
+    return subprocess.run(command, cwd=ROOT).returncode
 
 
 if __name__ == "__main__":
