@@ -22,9 +22,13 @@ dependencies:
   - hypothesis>=6.100,<7
   - numpydoc>=1.8,<2
   - ruff>=0.6
+  - playwright>=1.50,<2
+  - jupyter-book>=1.0.4,<2
   - pip
   - pip:
       - --no-deps
       # from PyPI (it has no dependencies): the self-check quizzes of ctrlmodels.exercises
       - jupyterquiz>=2.9,<3
+      # from PyPI (needs only sphinx): MathJax served from the book's own files
+      - sphinx-mathjax-offline>=0.0.2,<0.1
       - -e .

@@ -1,0 +1,67 @@
+"""Build the website: ``python3 run.py book [--out DIR]``.
+
+Jupyter Book 1 builds from the repository root with ``book/_config.yml`` and
+``book/_toc.yml``, so its pages are the notebooks in ``notebooks/``, executed at
+build time and cached between builds; the cache is dropped, and every page
+rebuilt, whenever the ``ctrlmodels`` sources or the book's extension change,
+since Jupyter Book keys its cache on the notebooks alone.
+A notebook error or any Sphinx warning fails the build.  The site lands in
+``OUT/_build/html`` (``book/_build/html`` by default).
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+BOOK = ROOT / "book"
+
+
+def package_fingerprint() -> str:
+    """A hash of the sources the pages depend on beyond the notebooks: ctrlmodels, book/_ext."""
+    digest = hashlib.sha256()
+    for path in sorted([*(ROOT / "ctrlmodels").rglob("*.py"), *(BOOK / "_ext").glob("*.py")]):
+        digest.update(path.relative_to(ROOT).as_posix().encode() + b"\0" + path.read_bytes())
+    return digest.hexdigest()
+
+
+def build(out: Path = BOOK, capture: bool = False) -> tuple[Path, str]:
+    """Build the book into ``out/_build/html``; return that folder and the build log.
+
+    Raises CalledProcessError (with the log as ``output`` when captured) on failure.
+    """
+    stamp = out / "_build" / ".ctrlmodels-fingerprint"
+    fingerprint = package_fingerprint()
+    stale = not stamp.exists() or stamp.read_text() != fingerprint
+    if stale:  # re-read and re-execute every page
+        shutil.rmtree(out / "_build" / ".jupyter_cache", ignore_errors=True)
+    command = [str(Path(sys.executable).parent / "jupyter-book"), "build", str(ROOT),
+               "--config", str(BOOK / "_config.yml"), "--toc", str(BOOK / "_toc.yml"),
+               "--path-output", str(out), "--warningiserror", "--nitpick", "--keep-going",
+               *(["--all"] if stale else [])]
+    done = subprocess.run(command, cwd=ROOT, check=True, text=True,
+                          **({"stdout": subprocess.PIPE, "stderr": subprocess.STDOUT}
+                             if capture else {}))
+    stamp.write_text(fingerprint)
+    return out / "_build" / "html", done.stdout or ""
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", type=Path, default=BOOK, help="output folder (default: book)")
+    args = parser.parse_args()
+    try:
+        html, _ = build(args.out)
+    except subprocess.CalledProcessError as error:
+        return error.returncode
+    print(f"The website is in {html}; open {html / 'index.html'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
