@@ -12,7 +12,6 @@ dependencies:
   - scipy>=1.13,<2
   - matplotlib>=3.11,<3.12
   - ipywidgets>=8.1,<8.2
-  - ipympl>=0.9.6,<0.11
   - jupyterlab>=4.2,<5
   - pint>=0.24,<0.27
   - schemdraw>=0.19,<0.24

@@ -31,36 +31,32 @@ def report(title: str, times: dict, baseline: str) -> None:
 
 
 BASELINE = "baseline: interact + inline, new figure"
+MICROSIM = "microsim: compute + SVG layers for the browser"
 
 
 def benchmark_microsim(title: str, factory, walk, set_values, baseline, animated: bool = True,
                        frames: int = 121) -> None:
     """Time slider moves (and animation frames) of a microsim against ``baseline``.
 
-    Two instances of the microsim are timed: one with no front end listening
-    (compute + redraw into the canvas) and one as if a browser were connected,
-    so each step also encodes the PNG frame ipympl sends.  ``set_values(sim,
-    values)`` applies one step of ``walk``; ``baseline(values)`` is the naive
-    version of the same step (with a "frame" entry for animation frames).
+    A step of the microsim is everything the kernel does for it: compute the
+    response, update the artists and render what changed as the SVG layers (and,
+    when the axes change, the PNG background) that go to the browser.
+    ``set_values(sim, values)`` applies one step of ``walk``; ``baseline(values)``
+    is the naive version of the same step (with a "frame" entry for animation frames).
     """
-    live, headless = factory(), factory()
-    live.fig.canvas.syncing_data_url = False        # as after the browser's 'initialized'
-    headless.fig.canvas.manager.web_sockets = []    # nobody to send frames to
+    sim = factory()
     middle = frames // 2
     for values in walk[:3]:                          # warm up every path
-        set_values(live, values), set_values(headless, values)
+        set_values(sim, values)
         baseline(dict(values, frame=middle))
-    moves = time_interleaved({"compute + redraw": lambda v: set_values(headless, v),
-                              "+ PNG frame for the browser": lambda v: set_values(live, v),
+    moves = time_interleaved({MICROSIM: lambda v: set_values(sim, v),
                               BASELINE: lambda v: baseline(dict(v, frame=middle))}, walk)
     report(f"{title}, {len(walk)} slider moves", moves, BASELINE)
     if not animated:
         return
-    for sim in (live, headless):
-        set_values(sim, walk[-1])
+    set_values(sim, walk[-1])
     steps = [dict(walk[-1], frame=(3 * n) % frames) for n in range(1, len(walk) + 1)]
-    played = time_interleaved({"compute + redraw": lambda v: headless.show_frame(v["frame"]),
-                               "+ PNG frame for the browser": lambda v: live.show_frame(v["frame"]),
+    played = time_interleaved({MICROSIM: lambda v: sim.show_frame(v["frame"]),
                                BASELINE: baseline}, steps)
     report(f"{title}, {len(steps)} animation frames", played, BASELINE)
 

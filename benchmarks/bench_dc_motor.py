@@ -1,10 +1,8 @@
 """DC Motor Model Visualization: one slider move and one animation frame, each
 against the naive baseline, measured in the same run.
 
-* simulator, compute + redraw: ``DCMotorSimulator.update`` (or ``show_frame``)
-  on its ipympl canvas with no front end listening.
-* simulator, + frame for the browser: the same with a front end assumed
-  connected, so each step also encodes the PNG diff ipympl sends.
+* simulator: ``DCMotorSimulator.update`` (or ``show_frame``), with the SVG
+  layers (and PNG background) rendered for the browser.
 * baseline: ``ipywidgets.interactive`` over the four sliders and the frame,
   calling a function that runs ``control.step_response`` for speed and
   current, builds a new figure with the drawing and four plots, and renders

@@ -1,10 +1,8 @@
 """Mass-Spring-Damper Simulator: one slider move and one animation frame, each
 against the naive baseline, measured in the same run.
 
-* simulator, compute + redraw: ``MSDSimulator.update`` (or ``show_frame``) on
-  its ipympl canvas with no front end listening.
-* simulator, + frame for the browser: the same with a front end assumed
-  connected, so each step also encodes the PNG diff ipympl sends.
+* simulator: ``MSDSimulator.update`` (or ``show_frame``), with the SVG layers
+  (and PNG background) rendered for the browser.
 * baseline: ``ipywidgets.interactive`` over m, b, k and the frame number,
   calling a function that computes ``control.step_response``, builds a new
   figure with the drawing and both plots, and renders it as the inline

@@ -3,12 +3,9 @@
 Both are measured in the same run on the same parameter sequence: a random
 walk of slider steps (1/50 decade), as a student dragging R, L or C makes.
 
-* explorer, compute + redraw: ``RLCExplorer.update`` on its ipympl canvas
-  with no front end listening: compute the response, update the artists and
-  blit them into the canvas buffer.
-* explorer, + frame for the browser: the same with a front end assumed
-  connected (``syncing_data_url`` off, as after the browser's 'initialized'
-  message), so each move also encodes the PNG diff ipympl sends.
+* explorer: ``RLCExplorer.update``: compute the response, update the artists
+  and render the SVG layer (and the PNG background when the axes change) that
+  the browser is sent.
 * baseline: ``ipywidgets.interactive`` calling a function that does what a
   naive notebook does with the inline backend on each move:
   ``control.step_response`` of the model's transfer function, a new figure,

@@ -158,13 +158,14 @@ def test_updates_in_place_without_new_figure(explorer):
     assert len(explorer.ax.lines) == n_lines
 
 
-def test_blitted_frame_equals_full_redraw():
-    explorer = RLCExplorer(use_ipympl=True)
-    explorer.update(R=120.0)                    # same time axis as the default: blitted
+def test_a_move_on_the_same_axes_sends_only_the_curves():
+    explorer = RLCExplorer()
+    background = explorer.blitter.background.value
+    explorer.update(R=120.0)                    # same time axis as the default
     assert explorer.readouts["span"] == RLCExplorer().readouts["span"]
-    blitted = np.asarray(explorer.fig.canvas.buffer_rgba()).copy()
-    explorer.blitter.full_redraw()
-    assert np.array_equal(blitted, np.asarray(explorer.fig.canvas.buffer_rgba()))
+    assert explorer.blitter.background.value == background
+    explorer.update(L=1.0)                      # slower: the time axis grows, axes redrawn
+    assert explorer.blitter.background.value != background
 
 
 def test_pole_toggle_hides_the_s_plane(explorer):
@@ -187,14 +188,6 @@ def test_out_of_range_values_are_refused(explorer, values, match):
 def test_unknown_control_is_refused(explorer):
     with pytest.raises(TypeError, match="takes R, L, C"):
         explorer.update(k=3)
-
-
-def test_without_ipympl_shows_a_png_that_follows_the_sliders():
-    explorer = RLCExplorer(use_ipympl=False)
-    before = explorer.image.value
-    explorer.update(R=20.0)
-    assert explorer.image.value[:8] == b"\x89PNG\r\n\x1a\n"
-    assert explorer.image.value != before
 
 
 def test_display_bundle_has_live_and_static_views(explorer):

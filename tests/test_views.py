@@ -1,26 +1,84 @@
-"""What every microsim view owes the browser (found missing once in a real JupyterLab)."""
+"""The view layer every microsim shares: a PNG background with SVG layers stacked over it."""
 
+import io
+import re
+import xml.etree.ElementTree as ET
+
+import numpy as np
 import pytest
+from PIL import Image
 
 from ctrlmodels.microsims import AnalogComparison, DCMotorSimulator, MSDSimulator, RLCExplorer
+from ctrlmodels.microsims._view import svg_of
+
+VIEWS = [RLCExplorer, MSDSimulator, DCMotorSimulator, AnalogComparison]
+ANIMATED = [MSDSimulator, DCMotorSimulator, AnalogComparison]
 
 
-@pytest.mark.parametrize("view", [RLCExplorer, MSDSimulator, DCMotorSimulator, AnalogComparison])
-def test_canvas_tells_the_browser_its_size(view):
-    # ipympl sizes the canvas from _size, which it sets itself only when the canvas is
-    # displayed alone; inside a widget box a zero size shows a figure 0 px high
+def first_slider_moved(sim) -> dict:
+    name, slider = next(iter(sim.sliders.items()))
+    low, high = sim.RANGES[name]
+    value = slider.value * sim.SLIDER_SCALE.get(name, 1.0)
+    return {name: min(high, value * 1.05) if value > 0 else low + 0.1 * (high - low)}
+
+
+@pytest.mark.parametrize("view", VIEWS)
+def test_plot_stacks_images_of_the_figure_size(view):
     sim = view()
-    width, height = sim.fig.get_size_inches() * sim.fig.dpi
-    assert sim.fig.canvas._size == pytest.approx((width, height))
-    assert sim.fig.canvas in sim.widget.children or any(
-        sim.fig.canvas in getattr(child, "children", ()) for child in sim.widget.children)
+    blitter = sim.blitter
+    width, height = sim.fig.canvas.get_width_height()
+    assert "microsim-plot" in blitter.widget._dom_classes
+    assert blitter.widget.children[:2] == (blitter.background, blitter.curves)
+    for layer in blitter.widget.children:
+        assert (layer.layout.width, layer.layout.height) == (f"{width}px", f"{height}px")
+        assert layer.layout.grid_area == "plot"            # all in one grid cell: stacked
+    assert Image.open(io.BytesIO(blitter.background.value)).size == (width, height)
+    svg = ET.fromstring(blitter.curves.value)
+    assert svg.tag.endswith("svg")
+    assert svg.get("viewBox") == f"0 0 {width * 72 / sim.fig.dpi:g} {height * 72 / sim.fig.dpi:g}"
 
 
-@pytest.mark.parametrize("view", [RLCExplorer, MSDSimulator, DCMotorSimulator, AnalogComparison])
-def test_first_picture_for_the_browser_is_a_data_url(view):
-    # the browser starts from _data_url; without the prefix its image is broken and
-    # the diff frames that follow land on an empty canvas
+@pytest.mark.parametrize("view", VIEWS)
+def test_a_slider_move_sends_the_curves_again(view):
     sim = view()
-    sim.update(**{name: slider.value * sim.SLIDER_SCALE.get(name, 1.0)
-                  for name, slider in list(sim.sliders.items())[:1]})
-    assert sim.fig.canvas._data_url.startswith("data:image/png;base64,")
+    before = sim.blitter.curves.value
+    sim.update(**first_slider_moved(sim))
+    assert sim.blitter.curves.value != before
+
+
+@pytest.mark.parametrize("view", ANIMATED)
+def test_an_animation_frame_sends_only_the_cursors(view):
+    sim = view()
+    sim.show_frame(0)
+    background, curves, cursors = (layer.value for layer in sim.blitter.widget.children)
+    sim.show_frame(sim.FRAMES // 2)
+    assert sim.blitter.background.value == background
+    assert sim.blitter.curves.value == curves
+    assert sim.blitter.cursors.value != cursors
+
+
+def test_svg_layer_draws_the_curve_where_the_figure_does():
+    sim = RLCExplorer()
+    line = sim.lines["response"]
+    path = next(g for g in ET.fromstring(svg_of(sim.fig, [line])).iter()
+                if g.tag.endswith("path") and g.get("d", "").count("L") > 10)
+    x0, y0 = map(float, re.match(r"M ([\d.]+) ([\d.]+)", path.get("d")).groups())
+    # independently: data -> pixels at the figure's dpi, scaled to points, y measured downward
+    px, py = line.axes.transData.transform((line.get_xdata()[0], line.get_ydata()[0]))
+    scale = 72 / sim.fig.dpi
+    assert (x0, y0) == pytest.approx((px * scale, (sim.fig.bbox.height - py) * scale), abs=0.01)
+
+
+def test_background_leaves_the_animated_artists_out():
+    sim = RLCExplorer()
+    background = np.asarray(Image.open(io.BytesIO(sim.blitter.background.value)).convert("RGB"))
+    full = np.asarray(Image.open(io.BytesIO(sim.blitter.png())).convert("RGB"))
+    assert background.shape == full.shape
+    differs = np.any(background != full, axis=2)
+    # the response curve is missing from the background, and nothing else differs
+    x, y = sim.lines["response"].axes.transData.transform(
+        np.column_stack([sim.lines["response"].get_xdata(), sim.lines["response"].get_ydata()])
+    )[len(sim.lines["response"].get_xdata()) // 2]
+    row, column = round(sim.fig.bbox.height - y), round(x)
+    assert differs[row - 2:row + 3, column - 2:column + 3].any()
+    assert 0 < differs.mean() < 0.2

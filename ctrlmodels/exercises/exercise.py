@@ -23,7 +23,7 @@ _QUIZZES_SHOWN = collections.Counter()      # per set key, so every quiz on a pa
 # replacement waits for the page's MathJax, whenever it is ready.
 _JQ_TYPESET = re.compile(r"    // Trigger MathJax typesetting if available.*?"
                          r"(?=    // if \(typeof MathJax)", re.S)
-_TYPESET_WHEN_READY = """    // Typeset the quiz when the page's MathJax is ready (ctrlmodels.exercises).
+_TYPESET_WHEN_READY = """    // Typeset the quiz when the page's MathJax is ready (ctrlmodels).
     const typesetQuiz = () => {
         const mathjax = globalThis.MathJax;
         if (mathjax && mathjax.startup && mathjax.startup.promise) {

@@ -1,10 +1,11 @@
 """Pieces every microsim view shares: the figure, fast redraws, the static picture.
 
 A view draws its static parts once and marks the parts that change as
-*animated*; a slider move restores the cached background and redraws only
-those artists (blitting), instead of rendering the whole figure again.
-With ipympl the figure is a live canvas widget; without it, the view
-degrades to a PNG image widget re-rendered on each change.
+*animated*.  In the browser the figure is a stack of images: the static parts
+as one PNG, drawn again only when the axes change, and the animated artists as
+SVG images over it.  A slider move sends only the SVG of what moved (a few kB,
+rendered by matplotlib in about a millisecond), in one message, instead of a
+whole PNG frame through ipympl's canvas protocol.
 """
 
 from __future__ import annotations
@@ -14,32 +15,14 @@ import io
 import math
 import re
 import struct
-import sys
-import warnings
 import zlib
 
 import ipywidgets as widgets
-import matplotlib
 import numpy as np
 from matplotlib.animation import FuncAnimation
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.backends.backend_svg import RendererSVG
 from matplotlib.figure import Figure
-
-_backend = dict.__getitem__(matplotlib.rcParams, "backend")
-try:
-    from ipympl.backend_nbagg import Canvas as _IpymplCanvas
-    from ipympl.backend_nbagg import FigureManager as _IpymplManager
-except ImportError:  # pragma: no cover - ipympl is a dependency, but degrade without it
-    _IpymplCanvas = None
-if dict.__getitem__(matplotlib.rcParams, "backend") != _backend:
-    # Importing ipympl makes it pyplot's backend.  The microsims make their own
-    # canvases, so the notebook's other figures keep the backend they had; in
-    # IPython the inline backend is restored through the magic, which also puts
-    # back the figure formatters ipympl's switch removed.
-    _shell = sys.modules["IPython"].get_ipython() if "IPython" in sys.modules else None
-    if _shell is not None and "inline" in str(_backend):
-        _shell.run_line_magic("matplotlib", "inline")
-    else:
-        matplotlib.use(_backend)
 
 
 def fast_png(rgba: np.ndarray, level: int = 1) -> bytes:
@@ -62,88 +45,51 @@ def fast_png(rgba: np.ndarray, level: int = 1) -> bytes:
             + chunk(b"IDAT", zlib.compress(raw, level)) + chunk(b"IEND", b""))
 
 
-if _IpymplCanvas is not None:
-    class FastCanvas(_IpymplCanvas):
-        """ipympl's canvas with a faster encoder for the frames it sends.
-
-        Same logic as matplotlib's ``FigureCanvasWebAggCore.get_diff_image``
-        (matplotlib 3.11), only the PNG encoding differs.
-        """
-
-        def get_diff_image(self):
-            if not self._png_is_old:
-                return None
-            pixels = np.asarray(self.get_renderer().buffer_rgba())
-            buff = pixels.view(np.uint32).squeeze(2)
-            # new_figure makes every figure opaque, so unlike matplotlib's version
-            # this needs no scan for transparent pixels before sending a diff
-            if self._force_full or buff.shape != self._last_buff.shape:
-                self.set_image_mode("full")
-                output = buff
-            else:
-                self.set_image_mode("diff")
-                output = np.where(buff != self._last_buff, buff, 0)
-            self._last_buff = buff.copy()
-            self._force_full = False
-            self._png_is_old = False
-            return fast_png(output.view(np.uint8).reshape((*output.shape, 4)))
-
-        def send_binary(self, data):
-            # Before a browser connects, ipympl keeps a picture of the figure in
-            # _data_url for the browser to start from, but stores it without the
-            # "data:image/png;base64," prefix, so the browser's first image is broken
-            # and the diffs that follow land on an empty canvas.
-            if self.syncing_data_url:
-                frame = self._last_buff.view(np.uint8).reshape((*self._last_buff.shape, 4))
-                self._data_url = ("data:image/png;base64,"
-                                  + base64.b64encode(fast_png(frame)).decode("ascii"))
-            self.send({"data": '{"type": "binary"}'}, buffers=[data])
-
 REGIME_COLORS = {"overdamped": "#1f77b4", "critically damped": "#2ca02c",
                  "underdamped": "#ff7f0e", "undamped": "#d62728"}
 
 
-def new_figure(figsize, use_ipympl: bool | None = None) -> Figure:
-    """A figure outside pyplot's state, on an ipympl canvas when available.
-
-    ``use_ipympl=None`` picks ipympl if it is installed; False gives a plain
-    Agg canvas (the view then shows a PNG image widget).
-    """
+def new_figure(figsize) -> Figure:
+    """An opaque figure outside pyplot's state, on an Agg canvas, ``figsize`` in inches."""
     fig = Figure(figsize=figsize, dpi=100, layout=None, facecolor="white")
     fig.patch.set_alpha(1.0)
-    if use_ipympl is None:
-        use_ipympl = _IpymplCanvas is not None
-    if use_ipympl:
-        canvas = FastCanvas(fig)
-        # ipympl sizes its canvas from _size, which it sets only when the canvas itself
-        # is displayed; inside a Box it must be set here or the figure shows 0 px high
-        canvas._size = (fig.bbox.width, fig.bbox.height)
-        with warnings.catch_warnings():     # ipympl 0.10's toolbar trips a traitlets notice
-            warnings.filterwarnings("ignore", "Passing unrecognized arguments",
-                                    DeprecationWarning)
-            _IpymplManager(canvas, 0)
-        canvas.toolbar_visible = False
-        canvas.header_visible = False
-        canvas.footer_visible = False
-        canvas.resizable = False
-        canvas.capture_scroll = False
-    else:
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-        FigureCanvasAgg(fig)
+    FigureCanvasAgg(fig)
     return fig
 
 
-def is_widget_canvas(fig: Figure) -> bool:
-    return isinstance(fig.canvas, widgets.DOMWidget)
+_SVG_METADATA = {"Creator": None, "Date": None, "Format": None, "Type": None}
+
+
+def svg_of(fig: Figure, artists) -> bytes:
+    """The visible ``artists`` of ``fig`` alone, as an SVG image of the whole figure.
+
+    Drawn at 72 dpi as matplotlib's SVG backend does, so line widths and font
+    sizes (in points) keep their proportions when the image is shown at the
+    figure's pixel size.
+    """
+    buffer = io.StringIO()
+    dpi = fig.dpi
+    fig.dpi = 72
+    try:
+        renderer = RendererSVG(fig.bbox.width, fig.bbox.height, buffer,
+                               metadata=_SVG_METADATA)
+        for artist in artists:
+            if artist.get_visible() and (artist.axes is None or artist.axes.get_visible()):
+                artist.draw(renderer)
+        renderer.finalize()
+    finally:
+        fig.dpi = dpi
+    return buffer.getvalue().encode()
 
 
 class Blitter:
-    """Redraws only the animated artists of a figure over cached backgrounds.
+    """Shows a figure as stacked images and redraws only its animated artists.
 
     ``artists`` change when a parameter changes (response curves); ``fast``
     ones change on every animation frame too (cursors, the moving drawing).
-    A frame restores a background that already holds the curves and draws
-    only the fast artists.
+    ``widget`` stacks three images of the same size: the rest of the figure as
+    a PNG (sent again only by :meth:`full_redraw`), the curves as SVG, and the
+    fast artists as SVG.  An animation frame sends only the last of them.
     """
 
     def __init__(self, fig: Figure, artists, fast=()):
@@ -152,39 +98,38 @@ class Blitter:
         self.artists = self.slow + self.fast
         for artist in self.artists:
             artist.set_animated(True)
-        self._background = self._with_curves = None
-        fig.canvas.mpl_connect("draw_event", self._on_draw)
+        width, height = (f"{round(v)}px" for v in fig.canvas.get_width_height())
 
-    def _on_draw(self, event):
-        self._background = self.fig.canvas.copy_from_bbox(self.fig.bbox)
-        self._draw(self.slow)
-        self._with_curves = self.fig.canvas.copy_from_bbox(self.fig.bbox)
-        self._draw(self.fast)
+        def layer(fmt):
+            return widgets.Image(format=fmt, layout=widgets.Layout(
+                width=width, height=height, grid_area="plot", margin="0"))
 
-    def _draw(self, artists):
-        for artist in artists:
-            if artist.get_visible() and (artist.axes is None or artist.axes.get_visible()):
-                self.fig.draw_artist(artist)
+        self.background = layer("png")
+        self.curves = layer("svg+xml")
+        self.cursors = layer("svg+xml") if self.fast else None
+        self.widget = widgets.GridBox(
+            [self.background, self.curves] + ([self.cursors] if self.fast else []),
+            layout=widgets.Layout(grid_template_areas='"plot"', width=width, height=height))
+        self.widget.add_class("microsim-plot")
+        self._drawn = False
 
     def full_redraw(self):
         """Render everything again (after limits, ticks or visibility change)."""
-        self.fig.canvas.draw()
+        self.fig.canvas.draw()                  # Agg leaves the animated artists out
+        self.background.value = fast_png(np.asarray(self.fig.canvas.buffer_rgba()))
+        self._drawn = True
+        self.update()
 
     def update(self, frame_only: bool = False):
         """Show the current state of the animated artists; with ``frame_only`` the
         curves are taken as unchanged since the last update."""
-        if self._background is None:
-            self.fig.canvas.draw()          # first frame; captures the backgrounds
+        if not self._drawn:
+            self.full_redraw()                  # the first picture: background and layers
             return
-        canvas = self.fig.canvas
-        if frame_only:
-            canvas.restore_region(self._with_curves)
-        else:
-            canvas.restore_region(self._background)
-            self._draw(self.slow)
-            self._with_curves = canvas.copy_from_bbox(self.fig.bbox)
-        self._draw(self.fast)
-        canvas.blit(self.fig.bbox)
+        if not frame_only:
+            self.curves.value = svg_of(self.fig, self.slow)
+        if self.fast:
+            self.cursors.value = svg_of(self.fig, self.fast)
 
     def png(self) -> bytes:
         """The whole figure, animated artists included, as PNG bytes."""
@@ -196,7 +141,6 @@ class Blitter:
         finally:
             for artist in self.artists:
                 artist.set_animated(True)
-        self._background = None             # savefig re-rendered the canvas
         return buffer.getvalue()
 
 
@@ -295,7 +239,7 @@ def eng(value: float, unit: str) -> str:
 
 class MicrosimView:
     """What every microsim view shares: driving sliders from code, range checks,
-    the PNG fallback and the display bundle (live widget + kernel-free HTML).
+    the animation player and the display bundle (live widget + kernel-free HTML).
 
     A subclass sets ``RANGES`` (name -> (low, high) in SI units) and
     ``self.sliders``, and defines ``_on_slider()``, ``widget`` and ``static_html()``.
@@ -305,7 +249,6 @@ class MicrosimView:
     RANGES: dict[str, tuple[float, float]] = {}
     SLIDER_SCALE: dict[str, float] = {}
     _held = False
-    image = None
 
     def check_range(self, name: str, value: float) -> None:
         """Refuse a value outside the slider's range, naming control, range and value."""
@@ -359,19 +302,11 @@ class MicrosimView:
         self.frame = frame
         self._place(frame)
         self.blitter.update(frame_only=True)
-        self._show()
-
-    def _show(self) -> None:
-        if self.image is not None:                   # no ipympl: show a PNG instead
-            self.image.value = self.blitter.png()
 
     def _repr_mimebundle_(self, **kwargs):
         static = (f"<div class='microsim-static'>{self.static_html()}"
                   f"<p class='microsim-live-note' style='font-size:13px'>{LIVE_NOTE}</p></div>")
         bundle = {"text/plain": repr(self), "text/html": static}
-        if self.image is None:
-            self.blitter.full_redraw()               # the static render reset the canvas
-        self._show()
         live = self.widget._repr_mimebundle_(**kwargs)
         bundle.update({k: v for k, v in live.items() if k != "text/plain"})
         return bundle

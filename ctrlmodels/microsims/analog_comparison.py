@@ -23,7 +23,7 @@ from .. import analysis
 from ..analogies import analog, analog_signal, mapping_rows
 from ..electrical import ParallelRLC, SeriesRLC
 from ..mechanical import MassSpringDamper
-from ._view import (Blitter, MicrosimView, float_slider, html_table, is_widget_canvas,
+from ._view import (Blitter, MicrosimView, float_slider, html_table,
                     kernel_free_animation,
                     keep_or_rescale, log_slider, new_figure, nice_ceiling, side_by_side,
                     static_panel, time_unit)
@@ -120,7 +120,7 @@ class AnalogComparison(MicrosimView):
     FRAMES = FRAMES
 
     def __init__(self, wn: float = DEFAULTS["wn"], zeta: float = DEFAULTS["zeta"],
-                 analogy: str = "force-voltage", use_ipympl: bool | None = None):
+                 analogy: str = "force-voltage"):
         for name, value in (("wn", wn), ("zeta", zeta)):
             self.check_range(name, value)
         self.sliders = {"wn": log_slider("ω_n [rad/s]", wn, *RANGES["wn"], ".3g"),
@@ -138,7 +138,7 @@ class AnalogComparison(MicrosimView):
         self.excitation = "step"
         self.frame = FRAMES - 1
         self._limits = {}
-        self._build_figure(use_ipympl)
+        self._build_figure()
         self._draw_schematic(analogy)
         self._render()
         for slider in self.sliders.values():
@@ -150,8 +150,8 @@ class AnalogComparison(MicrosimView):
             toggle.observe(lambda _: self._on_visibility(), names="value")
 
     # ------------------------------------------------------------------ figure
-    def _build_figure(self, use_ipympl):
-        fig = self.fig = new_figure((7.6, 4.3), use_ipympl)
+    def _build_figure(self):
+        fig = self.fig = new_figure((7.6, 4.3))
         self.drawing = MassSpringDrawing(fig.add_axes((0.0, 0.55, 0.42, 0.42)))
         self.schematic_ax = fig.add_axes((0.45, 0.52, 0.4, 0.46))
         bar_ax = self.bar_ax = fig.add_axes((0.9, 0.58, 0.04, 0.36))
@@ -173,7 +173,6 @@ class AnalogComparison(MicrosimView):
         self.cursor = ax.axvline(0, color="k", lw=0.8)
         self.blitter = Blitter(fig, list(self.lines.values()),
                                fast=[*self.drawing.artists, self.bar, self.cursor])
-        self.image = None if is_widget_canvas(fig) else widgets.Image(format="png")
 
     def _draw_schematic(self, analogy: str) -> None:
         ax = self.schematic_ax
@@ -238,7 +237,6 @@ class AnalogComparison(MicrosimView):
         self.lines["mechanical"].set_visible(self.show_mechanical.value)
         self.lines["electrical"].set_visible(self.show_electrical.value)
         self.blitter.update()
-        self._show()
 
     # ------------------------------------------------------------------ drawing
     def _render(self) -> None:
@@ -275,7 +273,6 @@ class AnalogComparison(MicrosimView):
             self.blitter.full_redraw()
         else:
             self.blitter.update()
-        self._show()
 
     def _place(self, frame: int) -> None:
         r = self.response_data
@@ -326,7 +323,7 @@ class AnalogComparison(MicrosimView):
     # ------------------------------------------------------------------ display
     @property
     def widget(self) -> widgets.Widget:
-        canvas = self.fig.canvas if self.image is None else self.image
+        canvas = self.blitter.widget
         buttons = widgets.HBox([self.step_button, self.impulse_button])
         toggles = widgets.HBox([self.show_mechanical, self.show_electrical])
         controls = widgets.VBox([self.analogy_buttons, *self.sliders.values(), buttons,

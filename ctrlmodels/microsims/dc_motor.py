@@ -20,7 +20,7 @@ from scipy.integrate import cumulative_trapezoid
 
 from .. import analysis
 from ..electromechanical import DCMotor
-from ._view import (Blitter, MicrosimView, float_slider, html_table, is_widget_canvas,
+from ._view import (Blitter, MicrosimView, float_slider, html_table,
                     kernel_free_animation,
                     keep_or_rescale, new_figure, nice_ceiling, side_by_side, static_panel,
                     time_unit)
@@ -182,7 +182,7 @@ class DCMotorSimulator(MicrosimView):
     RANGES = RANGES
     FRAMES = FRAMES
 
-    def __init__(self, use_ipympl: bool | None = None, **values: float):
+    def __init__(self, **values: float):
         values = {**DEFAULTS, **values}
         for name, value in values.items():
             self.check_range(name, value)
@@ -201,7 +201,7 @@ class DCMotorSimulator(MicrosimView):
         self.scenario = "voltage"
         self.frame = FRAMES - 1
         self._limits = {}
-        self._build_figure(use_ipympl)
+        self._build_figure()
         self._render()
         for slider in self.sliders.values():
             slider.observe(self._on_slider, names="value")
@@ -210,8 +210,8 @@ class DCMotorSimulator(MicrosimView):
         self.load_button.on_click(lambda _: self.apply("load"))
 
     # ------------------------------------------------------------------ figure
-    def _build_figure(self, use_ipympl):
-        fig = self.fig = new_figure((7.6, 4.6), use_ipympl)
+    def _build_figure(self):
+        fig = self.fig = new_figure((7.6, 4.6))
         self.drawing = MotorDrawing(fig.add_axes((0.02, 0.6, 0.96, 0.39)))
         grid = [(0.08, 0.36), (0.58, 0.36), (0.08, 0.09), (0.58, 0.09)]
         labels = [("i_a", "current $i_a$ [A]"), ("omega", "speed $\\omega$ [rad/s]"),
@@ -234,7 +234,6 @@ class DCMotorSimulator(MicrosimView):
             self.axes[name].sharex(self.axes["v_a"])
         self.blitter = Blitter(fig, self.lines.values(),
                                fast=[*self.drawing.artists, *self.cursors, *self.dots])
-        self.image = None if is_widget_canvas(fig) else widgets.Image(format="png")
 
     # ------------------------------------------------------------------ controls
     def set_inductance(self, include: bool) -> None:
@@ -296,7 +295,6 @@ class DCMotorSimulator(MicrosimView):
             self.blitter.full_redraw()
         else:
             self.blitter.update()
-        self._show()
 
     def _place(self, frame: int) -> None:
         r = self.response_data
@@ -353,7 +351,7 @@ class DCMotorSimulator(MicrosimView):
     # ------------------------------------------------------------------ display
     @property
     def widget(self) -> widgets.Widget:
-        canvas = self.fig.canvas if self.image is None else self.image
+        canvas = self.blitter.widget
         buttons = widgets.HBox([self.voltage_button, self.load_button, self.la_toggle])
         controls = widgets.VBox([*self.sliders.values(), buttons,
                                  widgets.HBox([self.play, self.frame_slider])])

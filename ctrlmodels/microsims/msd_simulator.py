@@ -19,7 +19,7 @@ from .. import analysis
 from ..mechanical import MassSpringDamper
 from ._view import (REGIME_COLORS, Blitter, MicrosimView, eng, float_slider, html_table,
                     kernel_free_animation,
-                    is_widget_canvas, keep_or_rescale, new_figure, nice_ceiling, side_by_side,
+                    keep_or_rescale, new_figure, nice_ceiling, side_by_side,
                     static_panel, time_unit)
 
 DEFAULTS = {"m": 2.0, "b": 4.0, "k": 50.0}
@@ -145,8 +145,6 @@ class MSDSimulator(MicrosimView):
         Initial damping [N·s/m], 0 to 20.
     k : float
         Initial stiffness [N/m], 10 to 200.
-    use_ipympl : bool or None
-        Live ipympl canvas (default when installed) or a PNG image widget.
 
     ``update(m=..., b=..., k=...)`` moves sliders from code, ``apply("step")``
     or ``apply("impulse")`` presses a button, ``reset()`` puts the mass back,
@@ -158,7 +156,7 @@ class MSDSimulator(MicrosimView):
     FRAMES = FRAMES
 
     def __init__(self, m: float = DEFAULTS["m"], b: float = DEFAULTS["b"],
-                 k: float = DEFAULTS["k"], use_ipympl: bool | None = None):
+                 k: float = DEFAULTS["k"]):
         self.model = MassSpringDamper(m=m, b=b, k=k)
         for name in ("m", "b", "k"):
             self.check_range(name, getattr(self.model, name))
@@ -177,7 +175,7 @@ class MSDSimulator(MicrosimView):
         self.excitation = "step"
         self._span = self._x_limit = self._v_limit = None
         self.frame = FRAMES - 1
-        self._build_figure(use_ipympl)
+        self._build_figure()
         self._render(self.model)
         for slider in self.sliders.values():
             slider.observe(self._on_slider, names="value")
@@ -186,8 +184,8 @@ class MSDSimulator(MicrosimView):
         self.reset_button.on_click(lambda _: self.reset())
 
     # ------------------------------------------------------------------ figure
-    def _build_figure(self, use_ipympl):
-        fig = self.fig = new_figure((7.6, 3.4), use_ipympl)
+    def _build_figure(self):
+        fig = self.fig = new_figure((7.6, 3.4))
         self.drawing = MassSpringDrawing(fig.add_axes((0.0, 0.1, 0.46, 0.8)))
         ax_x = self.ax_x = fig.add_axes((0.56, 0.42, 0.42, 0.52))
         ax_v = self.ax_v = fig.add_axes((0.56, 0.13, 0.42, 0.21), sharex=ax_x)
@@ -205,7 +203,6 @@ class MSDSimulator(MicrosimView):
         self.lines = {"position": self.position_line, "velocity": self.velocity_line}
         self.blitter = Blitter(fig, [self.position_line, self.velocity_line],
                                fast=[*self.drawing.artists, *self.cursors, *self.dots])
-        self.image = None if is_widget_canvas(fig) else widgets.Image(format="png")
 
     # ------------------------------------------------------------------ controls
     def apply(self, excitation: str) -> None:
@@ -256,7 +253,6 @@ class MSDSimulator(MicrosimView):
             self.blitter.full_redraw()
         else:
             self.blitter.update()
-        self._show()
 
     def drawing_shift(self, x: float) -> float:
         """Drawing units the mass moves for a displacement x [m] (the plot's limit -> 1.6)."""
@@ -286,7 +282,7 @@ class MSDSimulator(MicrosimView):
     @property
     def widget(self) -> widgets.Widget:
         """The whole microsim as one ipywidgets box."""
-        canvas = self.fig.canvas if self.image is None else self.image
+        canvas = self.blitter.widget
         buttons = widgets.HBox([self.step_button, self.impulse_button, self.reset_button])
         player = widgets.HBox([self.play, self.frame_slider])
         controls = widgets.VBox([*self.sliders.values(), buttons, player])

@@ -20,7 +20,7 @@ from matplotlib.lines import Line2D
 
 from .. import analysis
 from ..electrical import SeriesRLC
-from ._view import (REGIME_COLORS, Blitter, MicrosimView, eng, html_table, is_widget_canvas,
+from ._view import (REGIME_COLORS, Blitter, MicrosimView, eng, html_table,
                     log_slider, new_figure, nice_ceiling, side_by_side, static_panel,
                     time_unit)
 
@@ -87,8 +87,6 @@ class RLCExplorer(MicrosimView):
         Initial inductance [H], 0.001 to 1.
     C : float
         Initial capacitance [F], 0.1e-6 to 100e-6.
-    use_ipympl : bool or None
-        Live ipympl canvas (default when installed) or a PNG image widget.
 
     ``update(R=..., L=..., C=...)`` sets the sliders from code; ``readouts``
     holds the numbers shown; ``lines`` the plotted artists.
@@ -98,7 +96,7 @@ class RLCExplorer(MicrosimView):
     SLIDER_SCALE = {"C": C_DISPLAY}
 
     def __init__(self, R: float = DEFAULTS["R"], L: float = DEFAULTS["L"],
-                 C: float = DEFAULTS["C"], use_ipympl: bool | None = None):
+                 C: float = DEFAULTS["C"]):
         self.model = SeriesRLC(R=R, L=L, C=C)
         for name in ("R", "L", "C"):
             self.check_range(name, getattr(self.model, name))
@@ -112,7 +110,7 @@ class RLCExplorer(MicrosimView):
         self.pole_toggle = widgets.ToggleButton(value=True, description="s-plane poles",
                                                 icon="crosshairs")
         self.readout_html = widgets.HTML()
-        self._build_figure(use_ipympl)
+        self._build_figure()
         self._span = None
         self._render(self.model)
         for slider in self.sliders.values():
@@ -121,8 +119,8 @@ class RLCExplorer(MicrosimView):
         self.pole_toggle.observe(self._on_toggle, names="value")
 
     # ------------------------------------------------------------------ figure
-    def _build_figure(self, use_ipympl):
-        fig = self.fig = new_figure((7.4, 3.6), use_ipympl)
+    def _build_figure(self):
+        fig = self.fig = new_figure((7.4, 3.6))
         ax = self.ax = fig.add_axes(AXES_WITH_POLES)
         ax.set_ylim(-0.05, Y_TOP)
         ax.set_ylabel("capacitor voltage $v_C$ [V]")
@@ -158,7 +156,6 @@ class RLCExplorer(MicrosimView):
                       "poles": self.pole_markers}
         self.blitter = Blitter(fig, [self.response, self.peak_marker, self.settling_line,
                                      self.pole_markers, self.offscale_marker])
-        self.image = None if is_widget_canvas(fig) else widgets.Image(format="png")
         self.schematic_html = widgets.HTML()
 
     # ------------------------------------------------------------------ updates
@@ -174,7 +171,6 @@ class RLCExplorer(MicrosimView):
         self.pole_ax.set_visible(change["new"])
         self.ax.set_position(AXES_WITH_POLES if change["new"] else AXES_ALONE)
         self.blitter.full_redraw()
-        self._show()
 
     def _render(self, model: SeriesRLC) -> None:
         self.model = model
@@ -213,7 +209,6 @@ class RLCExplorer(MicrosimView):
             self.blitter.full_redraw()
         else:
             self.blitter.update()
-        self._show()
 
     @property
     def readouts(self) -> dict:
@@ -228,7 +223,7 @@ class RLCExplorer(MicrosimView):
     @property
     def widget(self) -> widgets.Widget:
         """The whole microsim as one ipywidgets box."""
-        canvas = self.fig.canvas if self.image is None else self.image
+        canvas = self.blitter.widget
         panel = widgets.VBox([self.schematic_html, self.readout_html],
                              layout=widgets.Layout(margin="0 0 0 12px"))
         controls = widgets.HBox([widgets.VBox(list(self.sliders.values())),
