@@ -51,7 +51,9 @@ def ensure_environment() -> Path:
 def main(argv: list[str]) -> int:
     task, *extra = argv or ["help"]
     tasks = {
-        "lab": ["-m", "jupyter", "lab", "--notebook-dir", str(ROOT / "notebooks"),
+        "lab": ["-m", "jupyter", "lab",
+                *([] if any(a.startswith(("--notebook-dir", "--ServerApp.root_dir"))
+                            for a in extra) else ["--notebook-dir", str(ROOT / "notebooks")]),
                 *(["--allow-root"] if hasattr(os, "geteuid") and os.geteuid() == 0 else [])],
         "test": ["-m", "pytest"],
         "execute": [str(ROOT / "tools" / "execute_notebooks.py")],
