@@ -4,6 +4,7 @@ import io
 import re
 import xml.etree.ElementTree as ET
 
+import ipywidgets as widgets
 import numpy as np
 import pytest
 from PIL import Image
@@ -22,39 +23,54 @@ def first_slider_moved(sim) -> dict:
     return {name: min(high, value * 1.05) if value > 0 else low + 0.1 * (high - low)}
 
 
+def svgs(sim) -> list[str]:
+    """The inline SVG layers of the view's HTML widget."""
+    return re.findall(r"<svg .*?</svg>", sim.blitter.layers.value, re.S)
+
+
 @pytest.mark.parametrize("view", VIEWS)
-def test_plot_stacks_images_of_the_figure_size(view):
+def test_plot_stacks_a_png_and_svg_layers_of_the_figure_size(view):
     sim = view()
     blitter = sim.blitter
     width, height = sim.fig.canvas.get_width_height()
     assert "microsim-plot" in blitter.widget._dom_classes
-    assert blitter.widget.children[:2] == (blitter.background, blitter.curves)
+    assert blitter.widget.children == (blitter.background, blitter.layers)
     for layer in blitter.widget.children:
         assert (layer.layout.width, layer.layout.height) == (f"{width}px", f"{height}px")
-        assert layer.layout.grid_area == "plot"            # all in one grid cell: stacked
+        assert layer.layout.grid_area == "plot"            # one grid cell: stacked
     assert Image.open(io.BytesIO(blitter.background.value)).size == (width, height)
-    svg = ET.fromstring(blitter.curves.value)
-    assert svg.tag.endswith("svg")
-    assert svg.get("viewBox") == f"0 0 {width * 72 / sim.fig.dpi:g} {height * 72 / sim.fig.dpi:g}"
+    layers = ET.fromstring(blitter.layers.value)
+    assert layers.get("class") == "microsim-layers"
+    assert len(svgs(sim)) == (2 if blitter.fast else 1)
+    for svg in layers:
+        assert svg.tag.endswith("svg") and "position:absolute" in svg.get("style")
+        assert svg.get("viewBox") == f"0 0 {width * 72 / sim.fig.dpi:g} {height * 72 / sim.fig.dpi:g}"
+    assert "<style" not in blitter.layers.value      # inline, it would restyle the page's SVGs
 
 
 @pytest.mark.parametrize("view", VIEWS)
-def test_a_slider_move_sends_the_curves_again(view):
+def test_a_slider_move_sends_the_plot_in_one_message_before_the_readouts(view, monkeypatch):
     sim = view()
-    before = sim.blitter.curves.value
+    sent = []
+    monkeypatch.setattr(widgets.Widget, "send_state",
+                        lambda self, key=None: sent.append(self), raising=True)
+    before = svgs(sim)[0]
     sim.update(**first_slider_moved(sim))
-    assert sim.blitter.curves.value != before
+    assert svgs(sim)[0] != before
+    readouts = [getattr(sim, name) for name in sim.READOUTS]
+    assert sent.count(sim.blitter.layers) == 1
+    assert sent.index(sim.blitter.layers) < min(sent.index(r) for r in readouts if r in sent)
 
 
 @pytest.mark.parametrize("view", ANIMATED)
-def test_an_animation_frame_sends_only_the_cursors(view):
+def test_an_animation_frame_changes_only_the_moving_layer(view):
     sim = view()
     sim.show_frame(0)
-    background, curves, cursors = (layer.value for layer in sim.blitter.widget.children)
+    background, (curves, cursors) = sim.blitter.background.value, svgs(sim)
     sim.show_frame(sim.FRAMES // 2)
     assert sim.blitter.background.value == background
-    assert sim.blitter.curves.value == curves
-    assert sim.blitter.cursors.value != cursors
+    assert svgs(sim)[0] == curves
+    assert svgs(sim)[1] != cursors
 
 
 def test_svg_layer_draws_the_curve_where_the_figure_does():

@@ -11,6 +11,8 @@ whole PNG frame through ipympl's canvas protocol.
 from __future__ import annotations
 
 import base64
+import contextlib
+import functools
 import io
 import math
 import re
@@ -58,14 +60,17 @@ def new_figure(figsize) -> Figure:
 
 
 _SVG_METADATA = {"Creator": None, "Date": None, "Format": None, "Type": None}
+_SVG_STYLE = re.compile(r"\s*<style[^>]*>(.*?)</style>", re.S)
 
 
-def svg_of(fig: Figure, artists) -> bytes:
-    """The visible ``artists`` of ``fig`` alone, as an SVG image of the whole figure.
+def svg_of(fig: Figure, artists) -> str:
+    """The visible ``artists`` of ``fig`` alone, as an inline ``<svg>`` of the whole figure.
 
     Drawn at 72 dpi as matplotlib's SVG backend does, so line widths and font
-    sizes (in points) keep their proportions when the image is shown at the
-    figure's pixel size.
+    sizes (in points) keep their proportions when it is shown at the figure's
+    pixel size.  The XML prologue is dropped, and the backend's global ``<style>``
+    (which, inline in a page, would restyle every SVG of the page) becomes the
+    root element's own style.
     """
     buffer = io.StringIO()
     dpi = fig.dpi
@@ -79,17 +84,23 @@ def svg_of(fig: Figure, artists) -> bytes:
         renderer.finalize()
     finally:
         fig.dpi = dpi
-    return buffer.getvalue().encode()
+    svg = buffer.getvalue()
+    svg = svg[svg.index("<svg"):]
+    svg = _SVG_STYLE.sub("", svg, count=1)
+    return svg.replace("<svg ", "<svg style='position:absolute;left:0;top:0;width:100%;"
+                       "height:100%;stroke-linejoin:round;stroke-linecap:butt' ", 1)
 
 
 class Blitter:
-    """Shows a figure as stacked images and redraws only its animated artists.
+    """Shows a figure as a PNG with SVG layers over it, redrawing only what moved.
 
     ``artists`` change when a parameter changes (response curves); ``fast``
     ones change on every animation frame too (cursors, the moving drawing).
-    ``widget`` stacks three images of the same size: the rest of the figure as
-    a PNG (sent again only by :meth:`full_redraw`), the curves as SVG, and the
-    fast artists as SVG.  An animation frame sends only the last of them.
+    ``widget`` stacks two widgets of the figure's size: the rest of the figure
+    as a PNG image (sent again only by :meth:`full_redraw`), and an HTML widget
+    holding the curves and the fast artists as inline SVG.  A slider move or
+    an animation frame sends that HTML alone, in one message, and the browser
+    shows it as soon as it arrives (no image to fetch and decode).
     """
 
     def __init__(self, fig: Figure, artists, fast=()):
@@ -99,18 +110,18 @@ class Blitter:
         for artist in self.artists:
             artist.set_animated(True)
         width, height = (f"{round(v)}px" for v in fig.canvas.get_width_height())
+        self._box = f"position:relative;width:{width};height:{height};overflow:hidden"
 
-        def layer(fmt):
-            return widgets.Image(format=fmt, layout=widgets.Layout(
-                width=width, height=height, grid_area="plot", margin="0"))
+        def cell():
+            return widgets.Layout(width=width, height=height, grid_area="plot", margin="0")
 
-        self.background = layer("png")
-        self.curves = layer("svg+xml")
-        self.cursors = layer("svg+xml") if self.fast else None
+        self.background = widgets.Image(format="png", layout=cell())
+        self.layers = widgets.HTML(layout=cell())
         self.widget = widgets.GridBox(
-            [self.background, self.curves] + ([self.cursors] if self.fast else []),
+            [self.background, self.layers],
             layout=widgets.Layout(grid_template_areas='"plot"', width=width, height=height))
         self.widget.add_class("microsim-plot")
+        self._curves_svg = ""
         self._drawn = False
 
     def full_redraw(self):
@@ -126,10 +137,11 @@ class Blitter:
         if not self._drawn:
             self.full_redraw()                  # the first picture: background and layers
             return
-        if not frame_only:
-            self.curves.value = svg_of(self.fig, self.slow)
-        if self.fast:
-            self.cursors.value = svg_of(self.fig, self.fast)
+        if not frame_only or not self._curves_svg:
+            self._curves_svg = svg_of(self.fig, self.slow)
+        fast = svg_of(self.fig, self.fast) if self.fast else ""
+        self.layers.value = (f"<div class='microsim-layers' style='{self._box}'>"
+                             f"{self._curves_svg}{fast}</div>")
 
     def png(self) -> bytes:
         """The whole figure, animated artists included, as PNG bytes."""
@@ -237,6 +249,16 @@ def eng(value: float, unit: str) -> str:
     return f"{value:.3g} {unit}"
 
 
+def plot_first(redraw):
+    """Decorate a view's redraw so that the browser gets the new plot before the
+    new readouts: the plot is what a student watches while dragging a slider."""
+    @functools.wraps(redraw)
+    def wrapper(self, *args, **kwargs):
+        with self.holding_readouts():
+            return redraw(self, *args, **kwargs)
+    return wrapper
+
+
 class MicrosimView:
     """What every microsim view shares: driving sliders from code, range checks,
     the animation player and the display bundle (live widget + kernel-free HTML).
@@ -248,7 +270,15 @@ class MicrosimView:
 
     RANGES: dict[str, tuple[float, float]] = {}
     SLIDER_SCALE: dict[str, float] = {}
+    READOUTS: tuple[str, ...] = ()      # names of the widgets that show readouts
     _held = False
+
+    def holding_readouts(self) -> contextlib.ExitStack:
+        """Hold the readouts' messages to the browser until the plot's have gone."""
+        stack = contextlib.ExitStack()
+        for name in self.READOUTS:
+            stack.enter_context(getattr(self, name).hold_sync())
+        return stack
 
     def check_range(self, name: str, value: float) -> None:
         """Refuse a value outside the slider's range, naming control, range and value."""
@@ -300,8 +330,9 @@ class MicrosimView:
         if not 0 <= frame < self.FRAMES:
             raise ValueError(f"frame must be between 0 and {self.FRAMES - 1}, got {frame!r}")
         self.frame = frame
-        self._place(frame)
-        self.blitter.update(frame_only=True)
+        with self.holding_readouts():
+            self._place(frame)
+            self.blitter.update(frame_only=True)
 
     def _repr_mimebundle_(self, **kwargs):
         static = (f"<div class='microsim-static'>{self.static_html()}"

@@ -23,10 +23,9 @@ from .. import analysis
 from ..analogies import analog, analog_signal, mapping_rows
 from ..electrical import ParallelRLC, SeriesRLC
 from ..mechanical import MassSpringDamper
-from ._view import (Blitter, MicrosimView, float_slider, html_table,
-                    kernel_free_animation,
-                    keep_or_rescale, log_slider, new_figure, nice_ceiling, side_by_side,
-                    static_panel, time_unit)
+from ._view import (Blitter, MicrosimView, float_slider, html_table, keep_or_rescale,
+                    kernel_free_animation, log_slider, new_figure, nice_ceiling, plot_first,
+                    side_by_side, static_panel, time_unit)
 from .msd_simulator import MassSpringDrawing
 
 MASS = 1.0                     # [kg]; ωn and ζ set b and k
@@ -117,6 +116,7 @@ class AnalogComparison(MicrosimView):
     """
 
     RANGES = RANGES
+    READOUTS = ("panel_html",)
     FRAMES = FRAMES
 
     def __init__(self, wn: float = DEFAULTS["wn"], zeta: float = DEFAULTS["zeta"],
@@ -239,6 +239,7 @@ class AnalogComparison(MicrosimView):
         self.blitter.update()
 
     # ------------------------------------------------------------------ drawing
+    @plot_first
     def _render(self) -> None:
         values = self.slider_values()
         analogy = self.analogy_buttons.value

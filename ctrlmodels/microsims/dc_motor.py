@@ -20,10 +20,9 @@ from scipy.integrate import cumulative_trapezoid
 
 from .. import analysis
 from ..electromechanical import DCMotor
-from ._view import (Blitter, MicrosimView, float_slider, html_table,
-                    kernel_free_animation,
-                    keep_or_rescale, new_figure, nice_ceiling, side_by_side, static_panel,
-                    time_unit)
+from ._view import (Blitter, MicrosimView, float_slider, html_table, keep_or_rescale,
+                    kernel_free_animation, new_figure, nice_ceiling, plot_first, side_by_side,
+                    static_panel, time_unit)
 
 DEFAULTS = {"V": 12.0, "J": 0.01, "Ra": 1.0, "Kt": 0.05}
 RANGES = {"V": (0.0, 24.0), "J": (0.001, 0.1), "Ra": (0.5, 5.0), "Kt": (0.01, 0.1)}
@@ -180,6 +179,7 @@ class DCMotorSimulator(MicrosimView):
     """
 
     RANGES = RANGES
+    READOUTS = ("readout_html",)
     FRAMES = FRAMES
 
     def __init__(self, **values: float):
@@ -257,6 +257,7 @@ class DCMotorSimulator(MicrosimView):
             self._render()
 
     # ------------------------------------------------------------------ drawing
+    @plot_first
     def _render(self) -> None:
         values = self.slider_values()
         model = self.model = motor(**values)

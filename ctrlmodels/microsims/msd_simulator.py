@@ -18,9 +18,8 @@ from matplotlib.patches import FancyArrow, Rectangle
 from .. import analysis
 from ..mechanical import MassSpringDamper
 from ._view import (REGIME_COLORS, Blitter, MicrosimView, eng, float_slider, html_table,
-                    kernel_free_animation,
-                    keep_or_rescale, new_figure, nice_ceiling, side_by_side,
-                    static_panel, time_unit)
+                    keep_or_rescale, kernel_free_animation, new_figure, nice_ceiling, plot_first,
+                    side_by_side, static_panel, time_unit)
 
 DEFAULTS = {"m": 2.0, "b": 4.0, "k": 50.0}
 RANGES = {"m": (0.5, 10.0), "b": (0.0, 20.0), "k": (10.0, 200.0)}   # kg, N·s/m, N/m
@@ -153,6 +152,7 @@ class MSDSimulator(MicrosimView):
     """
 
     RANGES = RANGES
+    READOUTS = ("readout_html",)
     FRAMES = FRAMES
 
     def __init__(self, m: float = DEFAULTS["m"], b: float = DEFAULTS["b"],
@@ -226,6 +226,7 @@ class MSDSimulator(MicrosimView):
             self._render(dataclasses.replace(self.model, **self.slider_values()))
 
     # ------------------------------------------------------------------ drawing
+    @plot_first
     def _render(self, model: MassSpringDamper) -> None:
         self.model = model
         needed = analysis.time_window(model.wn, model.zeta)

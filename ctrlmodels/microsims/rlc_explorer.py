@@ -20,9 +20,8 @@ from matplotlib.lines import Line2D
 
 from .. import analysis
 from ..electrical import SeriesRLC
-from ._view import (REGIME_COLORS, Blitter, MicrosimView, eng, html_table,
-                    log_slider, new_figure, nice_ceiling, side_by_side, static_panel,
-                    time_unit)
+from ._view import (REGIME_COLORS, Blitter, MicrosimView, eng, html_table, log_slider, new_figure,
+                    nice_ceiling, plot_first, side_by_side, static_panel, time_unit)
 
 DEFAULTS = {"R": 100.0, "L": 0.1, "C": 10e-6}
 RANGES = {"R": (1.0, 1000.0), "L": (1e-3, 1.0), "C": (0.1e-6, 100e-6)}  # SI units
@@ -93,6 +92,7 @@ class RLCExplorer(MicrosimView):
     """
 
     RANGES = RANGES
+    READOUTS = ("schematic_html", "readout_html")
     SLIDER_SCALE = {"C": C_DISPLAY}
 
     def __init__(self, R: float = DEFAULTS["R"], L: float = DEFAULTS["L"],
@@ -172,6 +172,7 @@ class RLCExplorer(MicrosimView):
         self.ax.set_position(AXES_WITH_POLES if change["new"] else AXES_ALONE)
         self.blitter.full_redraw()
 
+    @plot_first
     def _render(self, model: SeriesRLC) -> None:
         self.model = model
         span = self._span if self._span and keeps_span(model, self._span) else None
