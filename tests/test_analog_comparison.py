@@ -132,7 +132,10 @@ def test_panel_shows_identical_transfer_functions(sim):
     sim.set_analogy("force-voltage")
     sim.update(wn=5.0, zeta=0.2)
     html = sim.panel_html.value
-    assert html.count(r"\frac{1}{s^2 + 2s + 25}") == 2
+    # 1/(m s² + b s + k) with m = 1 kg, b = 2ζωn = 2 N·s/m, k = ωn² = 25 N/m
+    denominator = "<i>s</i><sup>2</sup> + 2 <i>s</i> + 25"
+    assert html.count(f"border-top:1px solid'>{denominator}</span>") == 2
+    assert "$" not in html and "\\frac" not in html       # HTML, nothing left for MathJax
 
 
 @pytest.mark.parametrize("call, error, match", [

@@ -42,9 +42,10 @@ def test_plot_stacks_a_png_and_svg_layers_of_the_figure_size(view):
     layers = ET.fromstring(blitter.layers.value)
     assert layers.get("class") == "microsim-layers"
     assert len(svgs(sim)) == (2 if blitter.fast else 1)
+    points = 72 / sim.fig.dpi
     for svg in layers:
         assert svg.tag.endswith("svg") and "position:absolute" in svg.get("style")
-        assert svg.get("viewBox") == f"0 0 {width * 72 / sim.fig.dpi:g} {height * 72 / sim.fig.dpi:g}"
+        assert svg.get("viewBox") == f"0 0 {width * points:g} {height * points:g}"
     assert "<style" not in blitter.layers.value      # inline, it would restyle the page's SVGs
 
 

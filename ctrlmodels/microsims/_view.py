@@ -110,7 +110,9 @@ class Blitter:
         for artist in self.artists:
             artist.set_animated(True)
         width, height = (f"{round(v)}px" for v in fig.canvas.get_width_height())
-        self._box = f"position:relative;width:{width};height:{height};overflow:hidden"
+        # contain: the browser lays out and paints the new layers without the page around
+        self._box = (f"position:relative;width:{width};height:{height};overflow:hidden;"
+                     "contain:strict")
 
         def cell():
             return widgets.Layout(width=width, height=height, grid_area="plot", margin="0")

@@ -11,6 +11,7 @@
 from __future__ import annotations
 
 import dataclasses
+import re
 
 import ipywidgets as widgets
 import numpy as np
@@ -88,8 +89,23 @@ def analog_responses(wn: float, zeta: float, analogy: str = "force-voltage",
         bar=_response(electrical, bar_signal, source, excitation, timepts), span=span)
 
 
-def tf_latex(model, output: str, input: str) -> str:
-    """A transfer function as LaTeX, coefficients to four significant figures."""
+_GREEK = {r"\lambda": "λ", r"\Lambda": "Λ", r"\omega": "ω", r"\zeta": "ζ", r"\tau": "τ"}
+
+
+def math_html(text: str) -> str:
+    """The simple inline ``$...$`` math of the analogy tables as HTML (no MathJax)."""
+    def one(match):
+        body = match.group(1)
+        for command, letter in _GREEK.items():
+            body = body.replace(command, letter)
+        body = re.sub(r"\^\{([^{}]*)\}|\^(\w)", r"<sup>\1\2</sup>", body)
+        body = re.sub(r"_\{([^{}]*)\}|_(\w)", r"<sub>\1\2</sub>", body)
+        return f"<i>{body}</i>"
+    return re.sub(r"\$([^$]+)\$", one, text)
+
+
+def tf_html(model, output: str, input: str) -> str:
+    """A transfer function as an HTML fraction, coefficients to four significant figures."""
     num, den = model.coefficients(output, input)
 
     def poly(c):
@@ -99,11 +115,19 @@ def tf_latex(model, output: str, input: str) -> str:
             if a == 0:
                 continue
             power = n - k
-            s = "" if power == 0 else ("s" if power == 1 else f"s^{power}")
+            s = "" if power == 0 else ("<i>s</i>" if power == 1 else f"<i>s</i><sup>{power}</sup>")
             coef = f"{a:.4g}" if (a != 1 or not s) else ""
-            terms.append(f"{coef}{s}")
-        return " + ".join(terms).replace("+ -", "- ")
-    return rf"\frac{{{poly(num)}}}{{{poly(den)}}}"
+            terms.append(f"{coef} {s}".strip())
+        return " + ".join(terms).replace("+ -", "− ")
+    return fraction(poly(num), poly(den))
+
+
+def fraction(top: str, bottom: str) -> str:
+    """``top/bottom`` as an HTML fraction."""
+    return ("<span style='display:inline-block;vertical-align:middle;text-align:center'>"
+            f"<span style='display:block;padding:0 4px'>{top}</span>"
+            f"<span style='display:block;padding:0 4px;border-top:1px solid'>{bottom}</span>"
+            "</span>")
 
 
 class AnalogComparison(MicrosimView):
@@ -134,7 +158,7 @@ class AnalogComparison(MicrosimView):
         self.show_mechanical = widgets.ToggleButton(value=True, description="mechanical x(t)")
         self.show_electrical = widgets.ToggleButton(value=True, description="electrical")
         self._make_player()
-        self.panel_html = widgets.HTMLMath()
+        self.panel_html = widgets.HTML()       # no MathJax: it would run on every move
         self.excitation = "step"
         self.frame = FRAMES - 1
         self._limits = {}
@@ -289,7 +313,8 @@ class AnalogComparison(MicrosimView):
         target = type(elec)
         source = analog_signal(MassSpringDamper, target, "f", r.analogy)
         rows = [(a, b) for a, b in mapping_rows(MassSpringDamper, target, r.analogy)]
-        mapping = "".join(f"<tr><td>{a}</td><td>↔</td><td>{b}</td></tr>" for a, b in rows)
+        mapping = "".join(f"<tr><td>{math_html(a)}</td><td>↔</td><td>{math_html(b)}</td></tr>"
+                          for a, b in rows)
         values = html_table([
             ("mechanical", f"m = {mech.m:.4g} kg, b = {mech.b:.4g} N·s/m, k = {mech.k:.4g} N/m"),
             ("electrical", ", ".join(f"{n} = {getattr(elec, n):.4g} {u}" for n, u in
@@ -298,11 +323,13 @@ class AnalogComparison(MicrosimView):
                               "(electrical)"),
             ("ζ", f"{mech.zeta:.4g} (mechanical), {elec.zeta:.4g} (electrical)"),
         ])
-        out = "Q" if r.electrical_output == "q" else r"\Lambda"
-        src = "V_{in}" if source == "v_in" else "I_s"
-        tfs = (rf"$$\frac{{X(s)}}{{F(s)}} = {tf_latex(mech, 'x', 'f')}\qquad "
-               rf"\frac{{{out}(s)}}{{{src}(s)}} = "
-               rf"{tf_latex(elec, r.electrical_output, source)}$$")
+        out = "<i>Q</i>" if r.electrical_output == "q" else "<i>Λ</i>"
+        src = "<i>V</i><sub>in</sub>" if source == "v_in" else "<i>I</i><sub>s</sub>"
+        tfs = ("<p style='font-size:14px'>"
+               f"{fraction('<i>X</i>(<i>s</i>)', '<i>F</i>(<i>s</i>)')} = "
+               f"{tf_html(mech, 'x', 'f')}&emsp;&emsp;"
+               f"{fraction(out + '(<i>s</i>)', src + '(<i>s</i>)')} = "
+               f"{tf_html(elec, r.electrical_output, source)}</p>")
         name = "force-voltage (impedance)" if r.analogy == "force-voltage" else \
             "force-current (mobility)"
         return (f"<b>{name} analogy</b><table style='font-size:12px'>{mapping}</table>"
