@@ -1,11 +1,11 @@
 """Pieces every microsim view shares: the figure, fast redraws, the static picture.
 
 A view draws its static parts once and marks the parts that change as
-*animated*.  In the browser the figure is a stack of images: the static parts
-as one PNG, drawn again only when the axes change, and the animated artists as
-SVG images over it.  A slider move sends only the SVG of what moved (a few kB,
-rendered by matplotlib in about a millisecond), in one message, instead of a
-whole PNG frame through ipympl's canvas protocol.
+*animated*.  In the browser the figure is a PNG of the static parts, sent
+again only when the axes change, with the animated artists stacked over it as
+inline SVG in one HTML widget.  A slider move or an animation frame sends only
+that SVG (a few kB, rendered by matplotlib in about a millisecond), in one
+message, instead of a whole PNG frame through ipympl's canvas protocol.
 """
 
 from __future__ import annotations
@@ -60,7 +60,7 @@ def new_figure(figsize) -> Figure:
 
 
 _SVG_METADATA = {"Creator": None, "Date": None, "Format": None, "Type": None}
-_SVG_STYLE = re.compile(r"\s*<style[^>]*>(.*?)</style>", re.S)
+_SVG_STYLE = re.compile(r"\s*<style[^>]*>.*?</style>", re.S)
 
 
 def svg_of(fig: Figure, artists) -> str:
@@ -124,19 +124,17 @@ class Blitter:
             layout=widgets.Layout(grid_template_areas='"plot"', width=width, height=height))
         self.widget.add_class("microsim-plot")
         self._curves_svg = ""
-        self._drawn = False
 
     def full_redraw(self):
         """Render everything again (after limits, ticks or visibility change)."""
         self.fig.canvas.draw()                  # Agg leaves the animated artists out
         self.background.value = fast_png(np.asarray(self.fig.canvas.buffer_rgba()))
-        self._drawn = True
         self.update()
 
     def update(self, frame_only: bool = False):
         """Show the current state of the animated artists; with ``frame_only`` the
         curves are taken as unchanged since the last update."""
-        if not self._drawn:
+        if not self.background.value:
             self.full_redraw()                  # the first picture: background and layers
             return
         if not frame_only or not self._curves_svg:

@@ -23,6 +23,7 @@ from matplotlib.patches import Rectangle
 from .. import analysis
 from ..analogies import analog, analog_signal, mapping_rows
 from ..electrical import ParallelRLC, SeriesRLC
+from ..exercises.exercise import latex_to_text
 from ..mechanical import MassSpringDamper
 from ._view import (Blitter, MicrosimView, float_slider, html_table, keep_or_rescale,
                     kernel_free_animation, log_slider, new_figure, nice_ceiling, plot_first,
@@ -89,18 +90,13 @@ def analog_responses(wn: float, zeta: float, analogy: str = "force-voltage",
         bar=_response(electrical, bar_signal, source, excitation, timepts), span=span)
 
 
-_GREEK = {r"\lambda": "λ", r"\Lambda": "Λ", r"\omega": "ω", r"\zeta": "ζ", r"\tau": "τ"}
-
-
 def math_html(text: str) -> str:
-    """The simple inline ``$...$`` math of the analogy tables as HTML (no MathJax)."""
+    """The simple inline ``$...$`` math of the analogy tables as HTML (no MathJax):
+    sub- and superscripts as tags, commands such as ``\\lambda`` by ``latex_to_text``."""
     def one(match):
-        body = match.group(1)
-        for command, letter in _GREEK.items():
-            body = body.replace(command, letter)
-        body = re.sub(r"\^\{([^{}]*)\}|\^(\w)", r"<sup>\1\2</sup>", body)
+        body = re.sub(r"\^\{([^{}]*)\}|\^(\w)", r"<sup>\1\2</sup>", match.group(1))
         body = re.sub(r"_\{([^{}]*)\}|_(\w)", r"<sub>\1\2</sub>", body)
-        return f"<i>{body}</i>"
+        return f"<i>{latex_to_text(body)}</i>"
     return re.sub(r"\$([^$]+)\$", one, text)
 
 

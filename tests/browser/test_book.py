@@ -94,7 +94,7 @@ def wait_for_math(page) -> None:
 def test_book_builds_without_warnings_and_has_every_page(built_book):
     html, log = built_book
     assert "build succeeded" in log
-    assert not re.search(r"WARNING(?!.*IPKernelApp)", log.replace("[IPKernelApp] WARNING", "")), log
+    assert "WARNING" not in log.replace("[IPKernelApp] WARNING", ""), log  # kernels' own notice
     for page in PAGES:
         assert (html / f"{page}.html").is_file(), page
     assert (html / "_static" / "mathjax" / "tex-chtml.js").is_file()
