@@ -12,6 +12,7 @@ dependencies:
   - scipy>=1.13,<2
   - matplotlib>=3.11,<3.12
   - ipywidgets>=8.1,<8.2
+  - anywidget>=0.9.13,<0.12
   - jupyterlab>=4.2,<5
   - pint>=0.24,<0.27
   - schemdraw>=0.19,<0.24

@@ -3,9 +3,15 @@
 A view draws its static parts once and marks the parts that change as
 *animated*.  In the browser the figure is a PNG of the static parts, sent
 again only when the axes change, with the animated artists stacked over it as
-inline SVG in one HTML widget.  A slider move or an animation frame sends only
-that SVG (a few kB, rendered by matplotlib in about a millisecond), in one
-message, instead of a whole PNG frame through ipympl's canvas protocol.
+inline SVG in one widget (:class:`PlotLayers`).  A slider move or an animation
+frame sends only that SVG (a few kB, rendered by matplotlib in about a
+millisecond), in one message, instead of a whole PNG frame through ipympl's
+canvas protocol.
+
+After a slider move the kernel also draws the next step of that slider either
+way (its *look-ahead*) and sends the two pictures with their readouts; the
+browser shows one of them as soon as the slider takes one more step, without
+the round trip to the kernel (see ``plot_layers.js``).
 """
 
 from __future__ import annotations
@@ -18,9 +24,13 @@ import math
 import re
 import struct
 import zlib
+from pathlib import Path
 
+import anywidget
 import ipywidgets as widgets
+import matplotlib
 import numpy as np
+import traitlets
 from matplotlib.animation import FuncAnimation
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.backends.backend_svg import RendererSVG
@@ -70,18 +80,21 @@ def svg_of(fig: Figure, artists) -> str:
     sizes (in points) keep their proportions when it is shown at the figure's
     pixel size.  The XML prologue is dropped, and the backend's global ``<style>``
     (which, inline in a page, would restyle every SVG of the page) becomes the
-    root element's own style.
+    root element's own style.  Clip paths are named by a hash of their content
+    with a fixed salt, so the same picture is the same text: the browser then
+    recognizes the kernel's picture of a step it already showed from the look-ahead.
     """
     buffer = io.StringIO()
     dpi = fig.dpi
     fig.dpi = 72
     try:
-        renderer = RendererSVG(fig.bbox.width, fig.bbox.height, buffer,
-                               metadata=_SVG_METADATA)
-        for artist in artists:
-            if artist.get_visible() and (artist.axes is None or artist.axes.get_visible()):
-                artist.draw(renderer)
-        renderer.finalize()
+        with matplotlib.rc_context({"svg.hashsalt": "ctrlmodels"}):
+            renderer = RendererSVG(fig.bbox.width, fig.bbox.height, buffer,
+                                   metadata=_SVG_METADATA)
+            for artist in artists:
+                if artist.get_visible() and (artist.axes is None or artist.axes.get_visible()):
+                    artist.draw(renderer)
+            renderer.finalize()
     finally:
         fig.dpi = dpi
     svg = buffer.getvalue()
@@ -91,17 +104,46 @@ def svg_of(fig: Figure, artists) -> str:
                        "height:100%;stroke-linejoin:round;stroke-linecap:butt' ", 1)
 
 
+class PlotLayers(anywidget.AnyWidget):
+    """The SVG layers of a plot (``value``, HTML), with the kernel's look-ahead.
+
+    ``ahead`` is ``None`` or ``{"base": ..., "steps": [...]}``: for the picture
+    and readouts shown (``base``, the layers' HTML followed by the readouts'),
+    the pictures one step of a slider away, each
+    ``{"slider": index in sliders, "value": slider value, "layers": HTML,
+    "readouts": [HTML, ...]}``.  ``sliders`` and ``readouts`` are the widgets
+    these refer to.  The browser shows a step when its slider reaches that
+    value while the base is still what the kernel shows.
+    """
+
+    _esm = Path(__file__).with_name("plot_layers.js")
+    value = traitlets.Unicode("").tag(sync=True)
+    ahead = traitlets.Dict(allow_none=True, default_value=None).tag(sync=True)
+    sliders = traitlets.List(traitlets.Instance(widgets.Widget)).tag(
+        sync=True, **widgets.widget_serialization)
+    readouts = traitlets.List(traitlets.Instance(widgets.Widget)).tag(
+        sync=True, **widgets.widget_serialization)
+
+
+class NewAxesError(Exception):
+    """A look-ahead step that would change the axes (a new background): not drawn ahead."""
+
+
 class Blitter:
     """Shows a figure as a PNG with SVG layers over it, redrawing only what moved.
 
     ``artists`` change when a parameter changes (response curves); ``fast``
     ones change on every animation frame too (cursors, the moving drawing).
     ``widget`` stacks two widgets of the figure's size: the rest of the figure
-    as a PNG image (sent again only by :meth:`full_redraw`), and an HTML widget
-    holding the curves and the fast artists as inline SVG.  A slider move or
-    an animation frame sends that HTML alone, in one message, and the browser
-    shows it as soon as it arrives (no image to fetch and decode).
+    as a PNG image (sent again only by :meth:`full_redraw`), and the
+    :class:`PlotLayers` holding the curves and the fast artists as inline SVG.
+    A slider move or an animation frame sends those layers alone, in one
+    message, and the browser shows them as soon as they arrive (no image to
+    fetch and decode).  While ``looking_ahead``, nothing is shown and a change
+    of axes raises :class:`NewAxesError`.
     """
+
+    looking_ahead = False
 
     def __init__(self, fig: Figure, artists, fast=()):
         self.fig = fig
@@ -118,15 +160,22 @@ class Blitter:
             return widgets.Layout(width=width, height=height, grid_area="plot", margin="0")
 
         self.background = widgets.Image(format="png", layout=cell())
-        self.layers = widgets.HTML(layout=cell())
+        self.layers = PlotLayers(layout=cell())
         self.widget = widgets.GridBox(
             [self.background, self.layers],
             layout=widgets.Layout(grid_template_areas='"plot"', width=width, height=height))
         self.widget.add_class("microsim-plot")
         self._curves_svg = ""
 
+    def new_axes(self) -> None:
+        """Say that the axes are about to change: a look-ahead stops here."""
+        if self.looking_ahead:
+            raise NewAxesError
+
     def full_redraw(self):
         """Render everything again (after limits, ticks or visibility change)."""
+        self.new_axes()
+        self.layers.ahead = None                # drawn over the old background
         self.fig.canvas.draw()                  # Agg leaves the animated artists out
         self.background.value = fast_png(np.asarray(self.fig.canvas.buffer_rgba()))
         self.update()
@@ -154,6 +203,37 @@ class Blitter:
             for artist in self.artists:
                 artist.set_animated(True)
         return buffer.getvalue()
+
+
+class _Held:
+    """Stands in for an HTML widget while a view draws ahead: keeps its value, sends nothing."""
+
+    value = ""
+
+    def hold_sync(self):
+        return contextlib.nullcontext()
+
+
+def slider_steps(slider) -> list[float]:
+    """The slider's values one step below and above its value, those within its range."""
+    if isinstance(slider, widgets.FloatLogSlider):
+        exponent = math.log(slider.value, slider.base)
+        values = [slider.base ** (exponent + d) for d in (-slider.step, slider.step)]
+        low, high = slider.base ** slider.min, slider.base ** slider.max
+    else:
+        values = [slider.value - slider.step, slider.value + slider.step]
+        low, high = slider.min, slider.max
+    slack = 1e-9 * (high - low)
+    return [v for v in values if low - slack <= v <= high + slack]
+
+
+def steps_apart(slider, old: float, new: float) -> float:
+    """How many of the slider's steps lie between two of its values (log sliders: in
+    the exponent); whole numbers up to rounding are rounded."""
+    if isinstance(slider, widgets.FloatLogSlider):
+        old, new = math.log(old, slider.base), math.log(new, slider.base)
+    steps = abs(new - old) / slider.step
+    return round(steps) if abs(steps - round(steps)) < 1e-6 else steps
 
 
 def log_slider(description: str, value: float, low: float, high: float,
@@ -264,8 +344,11 @@ class MicrosimView:
     the animation player and the display bundle (live widget + kernel-free HTML).
 
     A subclass sets ``RANGES`` (name -> (low, high) in SI units) and
-    ``self.sliders``, and defines ``_on_slider()``, ``widget`` and ``static_html()``.
-    ``SLIDER_SCALE`` maps a name to the factor between SI and the slider's unit.
+    ``self.sliders``, calls :meth:`_watch_sliders` once its figure is drawn, and
+    defines ``_render_values(values)`` (draw the sliders' ``values``, SI units),
+    ``widget`` and ``static_html()``.  ``SLIDER_SCALE`` maps a name to the factor
+    between SI and the slider's unit.  ``READOUTS`` name the HTML widgets the
+    drawing sets besides the plot.
     """
 
     RANGES: dict[str, tuple[float, float]] = {}
@@ -293,13 +376,70 @@ class MicrosimView:
         """Move sliders from code, in SI units, then redraw once."""
         for name, value in values.items():
             self.check_range(name, value)
+        self.blitter.layers.ahead = None    # else the browser would draw ahead of each slider
         self._held = True
         try:
             for name, value in values.items():
                 self.sliders[name].value = value / self.SLIDER_SCALE.get(name, 1.0)
         finally:
             self._held = False
-        self._on_slider()
+        self._render_values(self.slider_values())
+
+    def _watch_sliders(self) -> None:
+        """Redraw on every slider move, then draw that slider's next steps ahead."""
+        layers = self.blitter.layers
+        layers.sliders = list(self.sliders.values())
+        layers.readouts = [getattr(self, name) for name in self.READOUTS]
+        for slider in self.sliders.values():
+            slider.observe(self._moved, names="value")
+
+    def _moved(self, change) -> None:
+        if self._held:
+            return
+        self._render_values(self.slider_values())
+        slider = change["owner"]
+        if steps_apart(slider, change["old"], change["new"]) == 1:   # likely one more
+            self.look_ahead(next(n for n, s in self.sliders.items() if s is slider))
+
+    def look_ahead(self, name: str) -> list[dict]:
+        """Draw one step of slider ``name`` either way without showing it; send both
+        pictures and their readouts to the browser (``PlotLayers.ahead``) and return
+        the steps.  A step that would change the axes is left out."""
+        slider = self.sliders[name]
+        current = self.slider_values()
+        shown = dict(self.__dict__), dict(self.blitter.__dict__)
+
+        def draw(values: dict[str, float]) -> tuple[str, list[str]]:
+            # the view's state as shown, with stand-ins that keep what is drawn and send nothing
+            for obj, state in zip((self, self.blitter), shown, strict=True):
+                obj.__dict__.clear()
+                obj.__dict__.update(state)
+            self.blitter.layers = _Held()
+            for readout in self.READOUTS:
+                setattr(self, readout, _Held())
+            self.blitter.looking_ahead = True
+            self._render_values(values)
+            return self.blitter.layers.value, [getattr(self, r).value for r in self.READOUTS]
+
+        steps = []
+        try:
+            for value in slider_steps(slider):
+                try:
+                    layers, readouts = draw({**current,
+                                             name: value * self.SLIDER_SCALE.get(name, 1.0)})
+                except NewAxesError:
+                    continue
+                steps.append({"slider": list(self.sliders).index(name), "value": value,
+                              "layers": layers, "readouts": readouts})
+            draw(current)                    # the artists back to the picture shown
+        finally:
+            for obj, state in zip((self, self.blitter), shown, strict=True):
+                obj.__dict__.clear()
+                obj.__dict__.update(state)
+        layers = self.blitter.layers
+        base = layers.value + "".join(getattr(self, r).value for r in self.READOUTS)
+        layers.ahead = {"base": base, "steps": steps}
+        return steps
 
     def slider_values(self) -> dict[str, float]:
         """The sliders' values in SI units."""

@@ -161,8 +161,7 @@ class AnalogComparison(MicrosimView):
         self._build_figure()
         self._draw_schematic(analogy)
         self._render()
-        for slider in self.sliders.values():
-            slider.observe(self._on_slider, names="value")
+        self._watch_sliders()
         self.analogy_buttons.observe(lambda c: self.set_analogy(c["new"]), names="value")
         self.step_button.on_click(lambda _: self.apply("step"))
         self.impulse_button.on_click(lambda _: self.apply("impulse"))
@@ -249,9 +248,8 @@ class AnalogComparison(MicrosimView):
         self._render()
         self._play_from_start()
 
-    def _on_slider(self, change=None):
-        if not self._held:
-            self._render()
+    def _render_values(self, values: dict[str, float]) -> None:
+        self._render(values)
 
     def _on_visibility(self):
         self.lines["mechanical"].set_visible(self.show_mechanical.value)
@@ -260,8 +258,9 @@ class AnalogComparison(MicrosimView):
 
     # ------------------------------------------------------------------ drawing
     @plot_first
-    def _render(self) -> None:
-        values = self.slider_values()
+    def _render(self, values: dict[str, float] | None = None) -> None:
+        """Draw the sliders' values, or ``values`` (SI units) in their place."""
+        values = values or self.slider_values()
         analogy = self.analogy_buttons.value
         needed = analysis.time_window(values["wn"], values["zeta"])
         span = self._limits.get("span")
@@ -276,6 +275,8 @@ class AnalogComparison(MicrosimView):
                   "bar": keep_or_rescale(self._limits.get("bar"), 1.1 * np.abs(r.bar).max()),
                   "analogy": analogy}
         rescaled = limits != self._limits
+        if rescaled:
+            self.blitter.new_axes()
         self._limits = limits
         self.panel_html.value = self._panel(r)
         self._place(self.frame)

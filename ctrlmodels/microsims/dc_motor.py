@@ -203,8 +203,7 @@ class DCMotorSimulator(MicrosimView):
         self._limits = {}
         self._build_figure()
         self._render()
-        for slider in self.sliders.values():
-            slider.observe(self._on_slider, names="value")
+        self._watch_sliders()
         self.la_toggle.observe(lambda change: self.set_inductance(change["new"]), names="value")
         self.voltage_button.on_click(lambda _: self.apply("voltage"))
         self.load_button.on_click(lambda _: self.apply("load"))
@@ -252,14 +251,14 @@ class DCMotorSimulator(MicrosimView):
         self._render()
         self._play_from_start()
 
-    def _on_slider(self, change=None):
-        if not self._held:
-            self._render()
+    def _render_values(self, values: dict[str, float]) -> None:
+        self._render(values)
 
     # ------------------------------------------------------------------ drawing
     @plot_first
-    def _render(self) -> None:
-        values = self.slider_values()
+    def _render(self, values: dict[str, float] | None = None) -> None:
+        """Draw the sliders' values, or ``values`` (SI units) in their place."""
+        values = values or self.slider_values()
         model = self.model = motor(**values)
         self._effect = model.inductance_effect(warn=False)
         self._tau_m = model.tau_m
@@ -282,6 +281,8 @@ class DCMotorSimulator(MicrosimView):
         speed = np.abs(np.diff(r.theta)).max() * (len(r.timepts) - 1) / (FRAMES - 1)
         self._angle_scale = min(1.0, (math.pi / 8) / speed) if speed > 0 else 1.0
         rescaled = limits != self._limits
+        if rescaled:
+            self.blitter.new_axes()
         self._limits = limits
         self._place(self.frame)
         if rescaled:

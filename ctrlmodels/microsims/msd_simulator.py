@@ -177,8 +177,7 @@ class MSDSimulator(MicrosimView):
         self.frame = FRAMES - 1
         self._build_figure()
         self._render(self.model)
-        for slider in self.sliders.values():
-            slider.observe(self._on_slider, names="value")
+        self._watch_sliders()
         self.step_button.on_click(lambda _: self.apply("step"))
         self.impulse_button.on_click(lambda _: self.apply("impulse"))
         self.reset_button.on_click(lambda _: self.reset())
@@ -221,9 +220,8 @@ class MSDSimulator(MicrosimView):
         self._render(self.model)
         self._play_from_start(playing=False)
 
-    def _on_slider(self, change=None):
-        if not self._held:
-            self._render(dataclasses.replace(self.model, **self.slider_values()))
+    def _render_values(self, values: dict[str, float]) -> None:
+        self._render(dataclasses.replace(self.model, **values))
 
     # ------------------------------------------------------------------ drawing
     @plot_first
@@ -244,6 +242,8 @@ class MSDSimulator(MicrosimView):
         x_limit = keep_or_rescale(self._x_limit, 1.05 * max(np.abs(r.x).max(), 1e-3))
         v_limit = keep_or_rescale(self._v_limit, 1.05 * max(np.abs(r.v).max(), 1e-3))
         rescaled = (r.span, x_limit, v_limit) != (self._span, self._x_limit, self._v_limit)
+        if rescaled:
+            self.blitter.new_axes()
         self._span, self._x_limit, self._v_limit = r.span, x_limit, v_limit
         self._place(self.frame)
         if rescaled:

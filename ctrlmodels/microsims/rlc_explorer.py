@@ -113,8 +113,7 @@ class RLCExplorer(MicrosimView):
         self._build_figure()
         self._span = None
         self._render(self.model)
-        for slider in self.sliders.values():
-            slider.observe(self._on_slider, names="value")
+        self._watch_sliders()
         self.reset_button.on_click(lambda _: self.reset())
         self.pole_toggle.observe(self._on_toggle, names="value")
 
@@ -163,9 +162,8 @@ class RLCExplorer(MicrosimView):
         """Back to the default circuit."""
         self.update(**DEFAULTS)
 
-    def _on_slider(self, change=None):
-        if not self._held:
-            self._render(dataclasses.replace(self.model, **self.slider_values()))
+    def _render_values(self, values: dict[str, float]) -> None:
+        self._render(dataclasses.replace(self.model, **values))
 
     def _on_toggle(self, change):
         self.pole_ax.set_visible(change["new"])
@@ -203,6 +201,7 @@ class RLCExplorer(MicrosimView):
         self.readout_html.value = readout_table(r)
 
         if r.span != self._span:        # new time axis: redraw everything once
+            self.blitter.new_axes()
             self._span = r.span
             self.ax.set_xlim(0, r.span / scale)
             self.ax.set_xlabel(f"time t [{unit}]")
