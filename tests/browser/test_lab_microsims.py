@@ -196,6 +196,53 @@ def test_rlc_explorer(open_microsim):
     assert is_active(toggle)
 
 
+
+def test_a_one_step_move_is_shown_before_the_kernel_answers(lab, browser):
+    """The look-ahead in the browser: after a one-step move of R, the kernel's answers
+    to the page are held back; one more step still shows the right plot and readouts,
+    which the kernel drew ahead.  Then the held answers go through."""
+    held, queue = [False], []
+
+    def route(ws):                   # the page's kernel websocket, through this test
+        server = ws.connect_to_server()
+
+        def to_page(message):
+            if held[0]:
+                queue.append((ws, message))
+            else:
+                ws.send(message)
+        server.on_message(to_page)
+
+    context = browser.new_context(viewport={"width": 1400, "height": 1400})
+    try:
+        page = context.new_page()
+        page.route_web_socket(re.compile(r".*/api/kernels/.*/channels.*"), route)
+        lab_driver.open_and_run(page, lab, "02-series-rlc.ipynb")
+        sim = microsim(page)
+        sim.scroll_into_view_if_needed()
+        act(sim, press_slider, sim, "R [Ω]", "ArrowRight")     # the kernel draws this one
+        eventually(check_rlc, sim)
+        lab_driver.wait_idle(page)
+        settle_plot(sim)
+        before, readouts = plot_digest(sim), rlc_readouts(sim)
+        held[0] = True
+        press_slider(sim, "R [Ω]", "ArrowRight")
+        wait_plot_change(sim, before)
+        eventually(check_rlc, sim)
+        assert rlc_readouts(sim) != readouts
+        deadline = time.monotonic() + RETRY_S     # the kernel did answer: it was held back
+        while not any("microsim-layers" in str(m) for _, m in queue):
+            assert time.monotonic() < deadline, "the kernel's picture never came"
+            page.wait_for_timeout(50)
+        held[0] = False
+        for ws, message in queue:
+            ws.send(message)
+        eventually(check_rlc, sim)
+        lab_driver.wait_idle(page)
+    finally:
+        context.close()
+        lab_driver.shutdown_kernels(lab)
+
 # ---------------------------------------------------------------------- mass-spring-damper
 def check_msd(sim, excitation: str) -> None:
     m, b, k = (slider_value(sim, name) for name in ("m [kg]", "b [N·s/m]", "k [N/m]"))
