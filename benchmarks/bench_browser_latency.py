@@ -2,8 +2,11 @@
 
 JupyterLab (``python3 run.py lab``, through ``tools/labdriver.py``) runs the four
 microsim notebooks and a generated baseline notebook; headless Chromium opens each.
-Then, round by round, one slider of each page moves one step by a key press, and
-the page itself times (``performance.now()``, see ``PROBE``):
+Then, round by round, one slider of each page moves by a key press, first one step
+at a time (arrow keys: after a one-step move the microsims draw the next step either
+way ahead, and the browser shows it without the kernel), then five steps at a time
+(Page Up / Page Down: drawn by the kernel on arrival), and the page itself times
+(``performance.now()``, see ``PROBE``):
 
 * from the ``keydown`` on the slider handle
 * to the first frame painted after the new plot reached the screen.  A microsim's
@@ -27,13 +30,14 @@ work + transfer, front end (JupyterLab / ipywidgets applying the message),
 decode (later changes, the background's decode; 0 for a move that is one
 replacement of the layers) and paint.  It also counts the websocket messages and
 bytes received per move and prints the messages (channel, type, widget state
-carried) of a typical move.  Between moves it waits for the page to settle.
-Each move changes the plot (the slider walks back and forth, one step at a
-time).
+carried) of a typical move, and whether the move was drawn ahead (the plot
+changed before anything came back from the kernel).  Between moves it waits for
+the page to settle.  Each move changes the plot (the slider walks back and forth).
 
-Needs chromium (``apt-get install chromium``).  Prints median, 90th percentile, n
-and the ratio baseline median / microsim median, and whether the targets are met
-(median <= 40 ms, p90 <= 80 ms, >= 3x faster than the baseline).  A benchmark,
+Needs chromium (``apt-get install chromium``).  Prints, for each kind of move,
+median, 90th percentile, n, the moves drawn ahead and the ratio baseline median /
+microsim median, and whether the targets are met on one-step moves (median <= 40
+ms, p90 <= 80 ms, >= 3x faster than the baseline).  A benchmark,
 not a test; ``python3 benchmarks/bench_browser_latency.py [--moves N] [--save F]``.
 """
 
@@ -97,6 +101,8 @@ PROBE = """
       total: painted - m.start, widget: t(m.sent), kernel: t(m.replied) - t(m.sent),
       compute: t(m.received) - t(m.replied), frontend: m.first - (m.received ?? m.first),
       decode: applied - m.first, paint: painted - applied,
+      // drawn ahead: the plot changed before anything came back from the kernel
+      ahead: m.replied === null || m.first < m.replied,
       layers: [...m.layers].sort(), changes: m.changes, messages: m.messages,
       bytes: m.bytes, log: m.log.map(([at, dir, data]) => {
         const [channel, type, what, keys, stamped, size] = describe(data);
@@ -255,11 +261,17 @@ def move(page, label: str, key: str, timeout: float = 10_000) -> dict | None:
     return page.evaluate("window.__latency.samples.at(-1)")
 
 
+# the two kinds of move: one step (arrow keys: the microsims have drawn it ahead) and
+# five steps (Page Up / Page Down: the kernel draws it); each walks back and forth
+MOVES = {"one step": ("ArrowRight", "ArrowLeft", 5), "five steps": ("PageUp", "PageDown", 1)}
+
+
 def run(moves: int, warmup: int = 3) -> dict:
-    """Open every page, then move each page's slider once per round; samples by title."""
+    """Open every page, then move each page's slider once per round, ``moves`` rounds of
+    each kind of move; samples by kind of move, then title."""
     cases = [*MICROSIMS, BASELINE]
     notebooks = [labdriver.NOTEBOOKS / nb for _, nb, _ in MICROSIMS]
-    samples = {title: [] for title, _, _ in cases}
+    samples = {kind: {title: [] for title, _, _ in cases} for kind in MOVES}
     with labdriver.lab_server(notebooks, {BASELINE[1]: baseline_notebook()}) as lab, \
             browser.chromium() as chromium:
         pages = {}
@@ -272,12 +284,13 @@ def run(moves: int, warmup: int = 3) -> dict:
                 page.wait_for_selector(".widget-output img")
             labdriver.slider(page, _slider(title)).scroll_into_view_if_needed()
             pages[title] = page
-        for n in range(warmup + moves):
-            key = "ArrowRight" if (n // 5) % 2 == 0 else "ArrowLeft"   # back and forth
-            for title, _, label in cases:
-                sample = move(pages[title], label, key)
-                if sample is not None and n >= warmup:
-                    samples[title].append(sample)
+        for kind, (forth, back, run_length) in MOVES.items():
+            for n in range(warmup + moves):
+                key = forth if (n // run_length) % 2 == 0 else back
+                for title, _, label in cases:
+                    sample = move(pages[title], label, key)
+                    if sample is not None and n >= warmup:
+                        samples[kind][title].append(sample)
     return {"samples": samples}
 
 
@@ -306,44 +319,56 @@ def typical_messages(values: list[dict]) -> str:
 
 
 def report(result: dict, messages: bool = True) -> bool:
-    """Print the table (and, with ``messages``, each page's messages of a typical move);
-    True when every microsim meets the targets."""
-    samples = result["samples"]
-    base = np.median([s["total"] for s in samples[BASELINE[0]]])
+    """Print the tables (and, with ``messages``, each page's messages of a typical move);
+    True when every microsim meets the targets on one-step moves."""
     print("Slider move -> plot painted, in Chromium [ms].  Medians of the parts: key press to\n"
           "message sent (widget); to the first message back (kernel: server + kernel start);\n"
           "to the last message before the plot changed (compute: kernel's work + transfer);\n"
           "to the first change in the plot (frontend: JupyterLab + ipywidgets applying it);\n"
           "to the last change applied or background decoded (decode); to the end of the next\n"
-          "frame (paint).  msgs / kB: websocket messages and kB received per move (medians);\n"
-          "layers: moves that changed the background (0) and the SVG layers (1)")
+          "frame (paint); the parts of the moves the browser drew ahead are widget and paint.\n"
+          "ahead: moves drawn ahead (before anything came back from the kernel); msgs / kB:\n"
+          "websocket messages and kB received per move (medians); layers: moves that changed\n"
+          "the background (0) and the SVG layers (1)")
     met = True
-    for title, values in samples.items():
-        total = np.array([s["total"] for s in values])
-        parts = {part: np.median([s[part] for s in values]) for part in PARTS}
-        layers = {n: sum(n in s["layers"] for s in values) for n in range(2)}
-        line = (f"  {title:40s} median {np.median(total):6.1f}   p90 "
-                f"{np.percentile(total, 90):6.1f}   n {len(total):3d}   ("
-                + ", ".join(f"{k} {v:4.1f}" for k, v in parts.items())
-                + f"; msgs {np.median([s['messages'] for s in values]):.0f}, "
-                f"{np.median([s['bytes'] for s in values]) / 1e3:.1f} kB")
-        if title != BASELINE[0]:
-            line += "; layers " + "/".join(str(layers[n]) for n in range(2))
-        line += ")"
-        if title != BASELINE[0]:
-            ratio = base / np.median(total)
-            ok = np.median(total) <= 40 and np.percentile(total, 90) <= 80 and ratio >= 3
-            met &= bool(ok)
-            line += f"   baseline/this {ratio:4.1f}x   {'target met' if ok else 'TARGET MISSED'}"
-        print(line)
-    print("targets (median <= 40 ms, p90 <= 80 ms, >= 3x the baseline): "
+    for kind, samples in result["samples"].items():
+        print(f"\n{kind} per move:")
+        base = np.median([s["total"] for s in samples[BASELINE[0]]])
+        for title, values in samples.items():
+            total = np.array([s["total"] for s in values])
+            ahead = [s for s in values if s.get("ahead")]
+            kernel = [s for s in values if not s.get("ahead")]
+            parts = {part: np.median([s[part] for s in kernel]) for part in PARTS} \
+                if kernel else {}
+            if ahead:
+                parts.update({f"{part} ahead": np.median([s[part] for s in ahead])
+                              for part in ("widget", "paint")})
+            layers = {n: sum(n in s["layers"] for s in values) for n in range(2)}
+            line = (f"  {title:40s} median {np.median(total):6.1f}   p90 "
+                    f"{np.percentile(total, 90):6.1f}   n {len(total):3d}   ahead "
+                    f"{len(ahead):3d}   (" + ", ".join(f"{k} {v:4.1f}" for k, v in parts.items())
+                    + f"; msgs {np.median([s['messages'] for s in values]):.0f}, "
+                    f"{np.median([s['bytes'] for s in values]) / 1e3:.1f} kB")
+            if title != BASELINE[0]:
+                line += "; layers " + "/".join(str(layers[n]) for n in range(2))
+            line += ")"
+            if title != BASELINE[0]:
+                ratio = base / np.median(total)
+                ok = np.median(total) <= 40 and np.percentile(total, 90) <= 80 and ratio >= 3
+                if kind == "one step":
+                    met &= bool(ok)
+                verdict = "target met" if ok else "TARGET MISSED"
+                line += f"   baseline/this {ratio:4.1f}x   {verdict}"
+            print(line)
+    print("targets (median <= 40 ms, p90 <= 80 ms, >= 3x the baseline) on one-step moves: "
           + ("met by every microsim" if met else "NOT met by every microsim"))
     if messages:
         print("\nThe websocket messages of a typical move (the one with the median total): the\n"
               "time its sender stamped it (the kernel's header date; same machine, same clock)\n"
               "and the time the page got it (or sent it), [ms] after the key press; size; what")
-        for title, values in samples.items():
-            print(f"  {title}\n{typical_messages(values)}")
+        for kind, samples in result["samples"].items():
+            for title, values in samples.items():
+                print(f"  {title}, {kind}\n{typical_messages(values)}")
     return met
 
 
