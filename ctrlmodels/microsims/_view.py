@@ -140,10 +140,11 @@ class Blitter:
     A slider move or an animation frame sends those layers alone, in one
     message, and the browser shows them as soon as they arrive (no image to
     fetch and decode).  While ``looking_ahead``, nothing is shown and a change
-    of axes raises :class:`NewAxesError`.
+    of axes raises :class:`NewAxesError`; while ``putting_back`` (the artists
+    after a look-ahead) nothing is rendered either.
     """
 
-    looking_ahead = False
+    looking_ahead = putting_back = False
 
     def __init__(self, fig: Figure, artists, fast=()):
         self.fig = fig
@@ -183,6 +184,8 @@ class Blitter:
     def update(self, frame_only: bool = False):
         """Show the current state of the animated artists; with ``frame_only`` the
         curves are taken as unchanged since the last update."""
+        if self.putting_back:
+            return
         if not self.background.value:
             self.full_redraw()                  # the first picture: background and layers
             return
@@ -409,7 +412,7 @@ class MicrosimView:
         current = self.slider_values()
         shown = dict(self.__dict__), dict(self.blitter.__dict__)
 
-        def draw(values: dict[str, float]) -> tuple[str, list[str]]:
+        def draw(values: dict[str, float], picture: bool = True) -> tuple[str, list[str]]:
             # the view's state as shown, with stand-ins that keep what is drawn and send nothing
             for obj, state in zip((self, self.blitter), shown, strict=True):
                 obj.__dict__.clear()
@@ -418,6 +421,7 @@ class MicrosimView:
             for readout in self.READOUTS:
                 setattr(self, readout, _Held())
             self.blitter.looking_ahead = True
+            self.blitter.putting_back = not picture
             self._render_values(values)
             return self.blitter.layers.value, [getattr(self, r).value for r in self.READOUTS]
 
@@ -431,7 +435,7 @@ class MicrosimView:
                     continue
                 steps.append({"slider": list(self.sliders).index(name), "value": value,
                               "layers": layers, "readouts": readouts})
-            draw(current)                    # the artists back to the picture shown
+            draw(current, picture=False)     # the artists back to the picture shown
         finally:
             for obj, state in zip((self, self.blitter), shown, strict=True):
                 obj.__dict__.clear()

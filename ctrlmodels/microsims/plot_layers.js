@@ -22,12 +22,18 @@ async function render({ model, el }) {
 
   // the widgets named in `sliders` and `readouts` ("IPY_MODEL_<id>")
   const widget = (ref) => model.widget_manager.get_model(ref.slice(REF.length));
-  const [sliders, readouts] = await Promise.all(
-    ["sliders", "readouts"].map((name) => Promise.all(model.get(name).map(widget))));
+  let sliders, readouts;
+  try {
+    [sliders, readouts] = await Promise.all(
+      ["sliders", "readouts"].map((name) => Promise.all(model.get(name).map(widget))));
+  } catch (error) {        // a front end that cannot look widgets up: the kernel draws all
+    console.warn("microsim: no look-ahead here,", error);
+    return;
+  }
   // what the kernel shows now, the picture a look-ahead starts from
   const now = () => model.get("value") + readouts.map((r) => r.get("value")).join("");
 
-  sliders.forEach((slider, index) => slider.on("change:value", () => {
+  const moved = sliders.map((slider, index) => () => {
     const ahead = model.get("ahead");
     if (!ahead || ahead.base !== now()) return;        // drawn for another picture
     const value = slider.get("value");
@@ -35,7 +41,9 @@ async function render({ model, el }) {
     if (!step) return;
     show(step.layers);
     step.readouts.forEach((html, i) => readouts[i].set("value", html));
-  }));
+  });
+  sliders.forEach((slider, i) => slider.on("change:value", moved[i]));
+  return () => sliders.forEach((slider, i) => slider.off("change:value", moved[i]));
 }
 
 export default { render };
