@@ -7,6 +7,7 @@ import xml.etree.ElementTree as ET
 import ipywidgets as widgets
 import numpy as np
 import pytest
+import traitlets
 from PIL import Image
 
 from ctrlmodels.microsims import AnalogComparison, DCMotorSimulator, MSDSimulator, RLCExplorer
@@ -99,3 +100,21 @@ def test_background_leaves_the_animated_artists_out():
     row, column = round(sim.fig.bbox.height - y), round(x)
     assert differs[row - 2:row + 3, column - 2:column + 3].any()
     assert 0 < differs.mean() < 0.2
+
+
+@pytest.mark.parametrize("view", [RLCExplorer, DCMotorSimulator])
+def test_a_hidpi_screen_gets_a_background_with_its_pixel_ratio(view):
+    sim = view()
+    blitter = sim.blitter
+    width, height = sim.fig.canvas.get_width_height()
+    layers, layout = blitter.layers.value, blitter.background.layout.width
+    blitter.layers.pixel_ratio = 2.0                 # what the browser of a HiDPI screen sets
+    assert Image.open(io.BytesIO(blitter.background.value)).size == (2 * width, 2 * height)
+    assert blitter.background.layout.width == layout == f"{width}px"    # same size on screen
+    assert sim.fig.canvas.get_width_height() == (width, height)
+    assert blitter.layers.value == layers
+    sim.update(**first_slider_moved(sim))            # later redraws keep the ratio
+    sim.blitter.full_redraw()
+    assert Image.open(io.BytesIO(blitter.background.value)).size == (2 * width, 2 * height)
+    with pytest.raises(traitlets.TraitError, match="pixel_ratio"):
+        blitter.layers.pixel_ratio = 4.0

@@ -113,11 +113,14 @@ class PlotLayers(anywidget.AnyWidget):
     ``{"slider": index in sliders, "value": slider value, "layers": HTML,
     "readouts": [HTML, ...]}``.  ``sliders`` and ``readouts`` are the widgets
     these refer to.  The browser shows a step when its slider reaches that
-    value while the base is still what the kernel shows.
+    value while the base is still what the kernel shows.  ``pixel_ratio`` is the
+    screen's device pixels per CSS pixel, 1 to 3, which the browser sets: the
+    background is drawn at that resolution.
     """
 
     _esm = Path(__file__).with_name("plot_layers.js")
     value = traitlets.Unicode("").tag(sync=True)
+    pixel_ratio = traitlets.Float(1.0, min=1.0, max=3.0).tag(sync=True)
     ahead = traitlets.Dict(allow_none=True, default_value=None).tag(sync=True)
     sliders = traitlets.List(traitlets.Instance(widgets.Widget)).tag(
         sync=True, **widgets.widget_serialization)
@@ -162,6 +165,8 @@ class Blitter:
 
         self.background = widgets.Image(format="png", layout=cell())
         self.layers = PlotLayers(layout=cell())
+        # a HiDPI screen: the background again, sharp (the SVG layers are sharp anyway)
+        self.layers.observe(lambda _: self.full_redraw(), names="pixel_ratio")
         self.widget = widgets.GridBox(
             [self.background, self.layers],
             layout=widgets.Layout(grid_template_areas='"plot"', width=width, height=height))
@@ -174,11 +179,17 @@ class Blitter:
             raise NewAxesError
 
     def full_redraw(self):
-        """Render everything again (after limits, ticks or visibility change)."""
+        """Render everything again (after limits, ticks or visibility change); the
+        background at the screen's pixel ratio (``layers.pixel_ratio``)."""
         self.new_axes()
         self.layers.ahead = None                # drawn over the old background
-        self.fig.canvas.draw()                  # Agg leaves the animated artists out
-        self.background.value = fast_png(np.asarray(self.fig.canvas.buffer_rgba()))
+        dpi = self.fig.dpi
+        self.fig.dpi = dpi * self.layers.pixel_ratio
+        try:
+            self.fig.canvas.draw()              # Agg leaves the animated artists out
+            self.background.value = fast_png(np.asarray(self.fig.canvas.buffer_rgba()))
+        finally:
+            self.fig.dpi = dpi
         self.update()
 
     def update(self, frame_only: bool = False):

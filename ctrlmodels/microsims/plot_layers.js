@@ -19,6 +19,12 @@ async function render({ model, el }) {
   };
   show(model.get("value"));
   model.on("change:value", () => show(model.get("value")));
+  // a HiDPI screen: ask for a background with as many pixels (at most 3 per CSS pixel)
+  const ratio = Math.min(3, Math.max(1, Math.round(4 * (window.devicePixelRatio || 1)) / 4));
+  if (ratio !== model.get("pixel_ratio")) {
+    model.set("pixel_ratio", ratio);
+    model.save_changes();
+  }
 
   // the widgets named in `sliders` and `readouts` ("IPY_MODEL_<id>")
   const widget = (ref) => model.widget_manager.get_model(ref.slice(REF.length));

@@ -243,6 +243,23 @@ def test_a_one_step_move_is_shown_before_the_kernel_answers(lab, browser):
         context.close()
         lab_driver.shutdown_kernels(lab)
 
+
+def test_a_hidpi_screen_gets_a_sharp_background(lab, browser):
+    """On a screen of 2 device pixels per CSS pixel the browser asks for, and shows, a
+    background PNG of twice the plot's size in each direction."""
+    context = browser.new_context(viewport={"width": 1400, "height": 1400},
+                                  device_scale_factor=2)
+    try:
+        page = context.new_page()
+        lab_driver.open_and_run(page, lab, "02-series-rlc.ipynb")
+        image = microsim(page).locator(f"{lab_driver.PLOT} img")
+        page.wait_for_function("img => img.naturalWidth === 2 * img.clientWidth "
+                               "&& img.naturalHeight === 2 * img.clientHeight",
+                               arg=image.element_handle(), timeout=RETRY_S * 1e3)
+    finally:
+        context.close()
+        lab_driver.shutdown_kernels(lab)
+
 # ---------------------------------------------------------------------- mass-spring-damper
 def check_msd(sim, excitation: str) -> None:
     m, b, k = (slider_value(sim, name) for name in ("m [kg]", "b [N·s/m]", "k [N/m]"))
