@@ -26,7 +26,7 @@ sys.path.insert(0, str(ROOT))
 from instructor import assign, grade, sandbox, source  # noqa: E402
 
 SOURCE = ROOT / "instructor" / "sources" / "01-circuits-and-mechanics.ipynb"
-TIMEOUT, CELL_TIMEOUT, JOBS = 20, 5, 2
+TIMEOUT, CELL_TIMEOUT, JOBS = 20, 10, 2     # a cell importing ctrlmodels can take 5 s under load
 ISOLATED = os.geteuid() == 0 or shutil.which("bwrap") is not None
 needs_isolation = pytest.mark.skipif(not ISOLATED, reason="needs root or bubblewrap")
 
@@ -272,7 +272,7 @@ def test_a_planted_wrong_answer_loses_exactly_its_points(graded):
 
 
 @pytest.mark.parametrize("file, status, words", [
-    ("loop.ipynb", "error", "ran past 5 s"),
+    ("loop.ipynb", "error", f"ran past {CELL_TIMEOUT} s"),
     ("stubborn-loop.ipynb", "timeout", "time limit of 20 s reached in cell 2"),
     ("memory.ipynb", "error", "MemoryError"),
     ("os-exit.ipynb", "died", "kernel died in cell 2"),
