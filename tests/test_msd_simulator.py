@@ -147,7 +147,7 @@ def test_out_of_range_values_are_refused(sim, values, match):
 def test_bad_frame_and_excitation_are_refused(sim):
     with pytest.raises(ValueError, match="frame must be between 0 and"):
         sim.show_frame(FRAMES)
-    with pytest.raises(ValueError, match="excitation must be"):
+    with pytest.raises(ValueError, match="excitation must be one of step, impulse, got .ramp."):
         sim.apply("ramp")
     with pytest.raises(TypeError, match="takes m, b, k"):
         sim.update(R=3)

@@ -471,6 +471,16 @@ class MicrosimView:
         widgets.jslink((self.play, "value"), (self.frame_slider, "value"))
         self.frame_slider.observe(lambda change: self.show_frame(change["new"]), names="value")
 
+    def _start(self, name: str, value: str, allowed) -> None:
+        """A button's excitation: set attribute ``name`` to ``value`` (one of
+        ``allowed``), draw the response from rest and play it from the start."""
+        if value not in allowed:
+            raise ValueError(f"{name} must be one of {', '.join(allowed)}, got {value!r}")
+        setattr(self, name, value)
+        self.frame = 0
+        self._render_values(self.slider_values())
+        self._play_from_start()
+
     def _play_from_start(self, playing: bool = True) -> None:
         self.play.playing = False
         self.play.value = 0

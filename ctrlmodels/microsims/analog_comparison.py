@@ -240,13 +240,7 @@ class AnalogComparison(MicrosimView):
 
     def apply(self, excitation: str) -> None:
         """Press a button: a unit 'step' or 'impulse' into both systems; play from the start."""
-        if excitation not in EXCITATIONS:
-            raise ValueError(f"excitation must be one of {', '.join(EXCITATIONS)}, "
-                             f"got {excitation!r}")
-        self.excitation = excitation
-        self.frame = 0
-        self._render()
-        self._play_from_start()
+        self._start("excitation", excitation, EXCITATIONS)
 
     def _render_values(self, values: dict[str, float]) -> None:
         self._render(values)

@@ -244,12 +244,7 @@ class DCMotorSimulator(MicrosimView):
 
     def apply(self, scenario: str) -> None:
         """Press a button: 'voltage' (step from rest) or 'load' (then a load-torque step)."""
-        if scenario not in SCENARIOS:
-            raise ValueError(f"scenario must be one of {', '.join(SCENARIOS)}, got {scenario!r}")
-        self.scenario = scenario
-        self.frame = 0
-        self._render()
-        self._play_from_start()
+        self._start("scenario", scenario, SCENARIOS)
 
     def _render_values(self, values: dict[str, float]) -> None:
         self._render(values)

@@ -206,12 +206,7 @@ class MSDSimulator(MicrosimView):
     # ------------------------------------------------------------------ controls
     def apply(self, excitation: str) -> None:
         """Press a button: 'step' or 'impulse' (from rest), then play from the start."""
-        if excitation not in ("step", "impulse"):
-            raise ValueError(f"excitation must be 'step' or 'impulse', got {excitation!r}")
-        self.excitation = excitation
-        self.frame = 0
-        self._render(self.model)
-        self._play_from_start()
+        self._start("excitation", excitation, ("step", "impulse"))
 
     def reset(self) -> None:
         """Put the mass back at rest at x = 0, with no force."""
