@@ -61,7 +61,7 @@ def test_drawing_ahead_changes_nothing_shown_and_sends_only_the_steps(view, name
     sim.blitter.layers.ahead = None
     sent.clear()
     sim.look_ahead(name)
-    assert [(widget, key) for widget, key in sent] == [(sim.blitter.layers, "ahead")]
+    assert sent == [(sim.blitter.layers, "ahead")]
     assert shown(sim) == before
     assert repr(sim.readouts) == repr(readouts)
     assert sim.response_data is data

@@ -40,9 +40,9 @@ from matplotlib.figure import Figure
 def fast_png(rgba: np.ndarray, level: int = 1) -> bytes:
     """Encode an (h, w, 4) uint8 array as PNG: no row filters, fast zlib.
 
-    About twice as fast as Pillow's default for the mostly-empty diff frames
-    ipympl sends after a blit; the file is larger, which on a local
-    connection costs less than the encoding saves.
+    About twice as fast as Pillow's default for the plot's background, mostly
+    white; the file is larger, which on a local connection costs less than the
+    encoding saves.
     """
     h, w, _ = rgba.shape
     raw = np.zeros((h, 1 + 4 * w), np.uint8)       # a 0 byte (no filter) before each row
@@ -70,6 +70,19 @@ def new_figure(figsize) -> Figure:
 
 
 _SVG_METADATA = {"Creator": None, "Date": None, "Format": None, "Type": None}
+
+
+@contextlib.contextmanager
+def _fixed_svg_salt():
+    """matplotlib's ``svg.hashsalt`` fixed for a while: one key set and put back, about
+    1 µs, where ``rc_context`` copies every rcParam (about 0.16 ms, on each slider move)."""
+    rc = matplotlib.rcParams
+    salt = rc["svg.hashsalt"]
+    rc["svg.hashsalt"] = "ctrlmodels"
+    try:
+        yield
+    finally:
+        rc["svg.hashsalt"] = salt
 _SVG_STYLE = re.compile(r"\s*<style[^>]*>.*?</style>", re.S)
 
 
@@ -88,7 +101,7 @@ def svg_of(fig: Figure, artists) -> str:
     dpi = fig.dpi
     fig.dpi = 72
     try:
-        with matplotlib.rc_context({"svg.hashsalt": "ctrlmodels"}):
+        with _fixed_svg_salt():
             renderer = RendererSVG(fig.bbox.width, fig.bbox.height, buffer,
                                    metadata=_SVG_METADATA)
             for artist in artists:
@@ -421,13 +434,15 @@ class MicrosimView:
         the steps.  A step that would change the axes is left out."""
         slider = self.sliders[name]
         current = self.slider_values()
-        shown = dict(self.__dict__), dict(self.blitter.__dict__)
+        shown = {obj: dict(obj.__dict__) for obj in (self, self.blitter)}
 
-        def draw(values: dict[str, float], picture: bool = True) -> tuple[str, list[str]]:
-            # the view's state as shown, with stand-ins that keep what is drawn and send nothing
-            for obj, state in zip((self, self.blitter), shown, strict=True):
+        def restore():
+            for obj, state in shown.items():
                 obj.__dict__.clear()
                 obj.__dict__.update(state)
+
+        def draw(values: dict[str, float], picture: bool = True) -> tuple[str, list[str]]:
+            restore()    # the state as shown, with stand-ins that keep what is drawn, send nothing
             self.blitter.layers = _Held()
             for readout in self.READOUTS:
                 setattr(self, readout, _Held())
@@ -448,9 +463,7 @@ class MicrosimView:
                               "layers": layers, "readouts": readouts})
             draw(current, picture=False)     # the artists back to the picture shown
         finally:
-            for obj, state in zip((self, self.blitter), shown, strict=True):
-                obj.__dict__.clear()
-                obj.__dict__.update(state)
+            restore()
         layers = self.blitter.layers
         base = layers.value + "".join(getattr(self, r).value for r in self.READOUTS)
         layers.ahead = {"base": base, "steps": steps}
