@@ -1,23 +1,30 @@
 #!/usr/bin/env python3
-"""Set up the project's virtual environment on first use, then run a task.
+"""Set up the project's virtual environment from the lock on first use, then run a task.
 
-    python3 run.py lab       open JupyterLab on notebooks/
-    python3 run.py test      run every test: unit tests, doctests, nbval over every notebook
-    python3 run.py execute   re-run the notebooks and store their outputs (for authors)
-    python3 run.py book      build the website (Jupyter Book) into book/_build/html
-    python3 run.py bench     run the benchmarks
+    python3 run.py lab            open JupyterLab on notebooks/
+    python3 run.py test           every test: unit tests, doctests, nbval over every
+                                  notebook, the website and the browser tests
+    python3 run.py test --quick   the unit tests and doctests alone (no notebooks, no browser)
+    python3 run.py execute        re-run the notebooks and store their outputs (for authors)
+    python3 run.py book           build the website (Jupyter Book) into book/_build/html
+    python3 run.py bench          run the benchmarks
+    python3 run.py lock           re-resolve requirements.lock (and environment.yml) at the
+                                  newest versions pyproject.toml allows
     python3 run.py assign instructor/sources/X.ipynb        student version + key (instructors)
     python3 run.py grade SUBMISSIONS --source instructor/sources/X.ipynb --out grades.csv
 
-The environment lives in .venv at the repository root.  It is created the
-first time and brought up to date whenever pyproject.toml changes.  Extra
+The environment lives in .venv at the repository root.  It is made from
+requirements.lock alone (exact versions with their hashes, wheels only, no
+resolution), and brought back to it whenever the lock or pyproject.toml changes.  Extra
 arguments go to the underlying tool, e.g. ``python3 run.py test -k rlc``.
 """
 
 from __future__ import annotations
 
 import hashlib
+import json
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -25,27 +32,77 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent
 VENV = ROOT / ".venv"
 STAMP = VENV / ".installed-from"
+LOCK = ROOT / "requirements.lock"
+EXTRAS = ("test", "tools")      # the lock holds the package's dependencies and these extras
+# the resolution behind the lock: every platform, Python 3.11 and newer, one version
+# of each package wherever one serves them all
+LOCK_OPTIONS = ["--universal", "--python-version", "3.11", "--fork-strategy", "fewest",
+                "--generate-hashes", "--custom-compile-command", "python3 run.py lock"]
+# pytest: the notebooks (nbval) and each browser-test module run whole on one worker
+PYTEST = ["-m", "pytest", "--numprocesses", "auto", "--dist", "loadgroup"]
+QUICK = ["--ignore", "notebooks", "--ignore", "tests/browser"]
 
 
 def venv_python() -> Path:
     return VENV / ("Scripts/python.exe" if os.name == "nt" else "bin/python")
 
 
+def _pip(*args: str, quiet: bool = True, **kwargs) -> subprocess.CompletedProcess:
+    return subprocess.run([str(venv_python()), "-m", "pip", *(["--quiet"] if quiet else []),
+                           *args], check=True, **kwargs)
+
+
+def _locked_names() -> set[str]:
+    """The package names of the lock, normalized (PEP 503)."""
+    names = re.findall(r"^([A-Za-z0-9][A-Za-z0-9._-]*)==", LOCK.read_text(), re.M)
+    return {re.sub(r"[-_.]+", "-", name).lower() for name in names}
+
+
 def ensure_environment() -> Path:
+    """The venv's Python, after bringing the venv to the lock if it is new or stale.
+
+    Every locked package is installed at its version and hash, wheels only (nothing is
+    resolved or built), and whatever the lock does not hold is uninstalled, so the venv
+    is the lock and nothing else, however it was before; then ctrlmodels itself, by the
+    locked setuptools."""
     if sys.version_info < (3, 11):  # noqa: UP036 - run.py must explain itself on old Pythons
         sys.exit(f"ctrlmodels needs Python 3.11 or newer; this is {sys.version.split()[0]}")
-    wanted = hashlib.sha256((ROOT / "pyproject.toml").read_bytes()).hexdigest()
+    wanted = hashlib.sha256(LOCK.read_bytes() + (ROOT / "pyproject.toml").read_bytes())
+    wanted = wanted.hexdigest()
+    if STAMP.exists() and STAMP.read_text().strip() == wanted:
+        return venv_python()
     if not venv_python().exists():
         print(f"Creating the virtual environment in {VENV} ...", flush=True)
         subprocess.run([sys.executable, "-m", "venv", str(VENV)], check=True)
-    if not STAMP.exists() or STAMP.read_text().strip() != wanted:
-        print("Installing ctrlmodels and its dependencies (first run only) ...", flush=True)
-        subprocess.run([str(venv_python()), "-m", "pip", "install", "--quiet", "--upgrade", "pip"],
-                       check=True)
-        subprocess.run([str(venv_python()), "-m", "pip", "install", "--quiet",
-                        "--editable", f"{ROOT}[test]"], check=True)
-        STAMP.write_text(wanted)
+    print(f"Installing {LOCK.name} into {VENV} (about a minute the first time) ...",
+          flush=True)
+    _pip("install", "--require-hashes", "--no-deps", "--only-binary", ":all:",
+         "--requirement", str(LOCK))
+    installed = json.loads(_pip("list", "--format=json", quiet=False,
+                                capture_output=True, text=True).stdout)
+    extraneous = {re.sub(r"[-_.]+", "-", d["name"]).lower() for d in installed} \
+        - _locked_names() - {"ctrlmodels"}
+    if extraneous:
+        _pip("uninstall", "--yes", *sorted(extraneous))
+    _pip("install", "--no-deps", "--no-build-isolation", "--editable", str(ROOT))
+    _pip("check")
+    STAMP.write_text(wanted)
     return venv_python()
+
+
+def lock(python: str, extra: list[str]) -> int:
+    """Re-resolve the lock at the newest versions pyproject.toml allows (``extra`` goes to
+    ``uv pip compile``: ``--exclude-newer DATE``, ``--no-upgrade``, ``-P NAME``, ...), then
+    write environment.yml from it."""
+    uv = Path(python).with_name("uv")
+    command = [str(uv), "pip", "compile", "pyproject.toml",
+               *(f"--extra={name}" for name in EXTRAS), *LOCK_OPTIONS,
+               "--upgrade", *extra, "--output-file", LOCK.name]
+    done = subprocess.run(command, cwd=ROOT)
+    if done.returncode == 0:
+        done = subprocess.run([python, str(ROOT / "tools" / "lockfile.py"), "environment"],
+                              cwd=ROOT)
+    return done.returncode
 
 
 def main(argv: list[str]) -> int:
@@ -55,18 +112,20 @@ def main(argv: list[str]) -> int:
                 *([] if any(a.startswith(("--notebook-dir", "--ServerApp.root_dir"))
                             for a in extra) else ["--notebook-dir", str(ROOT / "notebooks")]),
                 *(["--allow-root"] if hasattr(os, "geteuid") and os.geteuid() == 0 else [])],
-        "test": ["-m", "pytest"],
+        "test": [*PYTEST, *(QUICK if "--quick" in extra else [])],
         "execute": [str(ROOT / "tools" / "execute_notebooks.py")],
         "book": [str(ROOT / "tools" / "build_book.py")],
         "bench": [str(ROOT / "benchmarks" / "run_all.py")],
         "assign": [str(ROOT / "instructor" / "assign.py")],
         "grade": [str(ROOT / "instructor" / "grade.py")],
     }
-    if task not in tasks:
+    if task not in tasks and task != "lock":
         print(__doc__)
         return 0 if task in ("help", "-h", "--help") else 2
     python = str(ensure_environment())
-    command = [python, *tasks[task], *extra]
+    if task == "lock":
+        return lock(python, extra)
+    command = [python, *tasks[task], *(a for a in extra if a != "--quick")]
     if os.name == "posix":  # become the task, so that a signal to run.py reaches it
         os.chdir(ROOT)
         os.execv(python, command)
