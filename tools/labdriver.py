@@ -121,7 +121,9 @@ def lab_server(notebooks=(), extra_files: dict[str, str] | None = None,
              # run.py already sets --notebook-dir (ServerApp.root_dir), which takes one
              # value only: point the contents and the kernels at the copies instead
              f"--FileContentsManager.root_dir={folder}",
-             f"--MappingKernelManager.root_dir={folder}"],
+             f"--MappingKernelManager.root_dir={folder}",
+             # window.jupyterapp, whose command registry run_command uses
+             "--LabApp.expose_app_in_browser=True"],
             cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
         lab = Lab(port=port, token=token, folder=folder, process=process)
         try:
@@ -151,28 +153,63 @@ def _stop_group(process: subprocess.Popen, grace: float = 10.0) -> None:
 
 
 # ---------------------------------------------------------------------- notebook page
+def wait_until(page, what: str, predicate: str, arg=None, timeout: float = 60_000) -> None:
+    """Wait until the JavaScript ``predicate`` (called with ``arg``) is true on ``page``;
+    past ``timeout`` ms fail with an error naming ``what`` was awaited."""
+    from playwright.sync_api import TimeoutError as PlaywrightTimeout
+
+    try:
+        page.wait_for_function(predicate, arg=arg, timeout=timeout)
+    except PlaywrightTimeout as error:
+        raise AssertionError(f"JupyterLab at {page.url}: gave up after {timeout / 1000:.0f} s "
+                             f"waiting for {what}") from error
+
+
+# the notebook's session, through the application (``window.jupyterapp``): true when its
+# kernel is started and idle
+KERNEL_IDLE = """() => {
+  const session = window.jupyterapp?.shell.currentWidget?.sessionContext;
+  return !!session && session.isReady && !!session.session?.kernel
+         && session.kernelDisplayStatus === 'idle';
+}"""
+
+
 def wait_idle(page, timeout: float = 60_000) -> None:
-    """Wait until the notebook's kernel is idle (the toolbar's execution indicator)."""
-    page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle']",
-                           timeout=timeout)
+    """Wait until the notebook's kernel is started and idle (its session, as JupyterLab
+    knows it)."""
+    wait_until(page, "the notebook's kernel to be started and idle", KERNEL_IDLE,
+               timeout=timeout)
+
+
+def run_command(page, command: str, args: dict | None = None,
+                timeout: float = 60_000) -> None:
+    """Execute JupyterLab's ``command`` (an id such as ``notebook:run-all-cells``) through
+    its command registry, once the command exists and is enabled.
+
+    Commands are stable ids, unlike the menus' labels; ``window.jupyterapp`` is there
+    because :func:`lab_server` starts JupyterLab with ``expose_app_in_browser``."""
+    wait_until(page, f"JupyterLab's command {command!r} to be registered and enabled",
+               """c => !!window.jupyterapp && window.jupyterapp.commands.hasCommand(c)
+                       && window.jupyterapp.commands.isEnabled(c)""",
+               arg=command, timeout=timeout)
+    page.evaluate("async ([c, a]) => { await window.jupyterapp.commands.execute(c, a); }",
+                  [command, args or {}])
 
 
 def open_and_run(page, lab: Lab, notebook: str, figures: int = 1,
                  timeout: float = 120_000) -> None:
     """Open ``notebook`` in JupyterLab's single-document mode, wait for its kernel,
-    Run All Cells and wait for ``figures`` microsim plots, each with its background
-    loaded and its SVG layers in place, and the kernel's idle."""
+    run every cell (``notebook:run-all-cells``) and wait for ``figures`` microsim plots,
+    each with its background loaded and its SVG layers in place, and the kernel's idle."""
     page.goto(f"{lab.base}/doc/tree/{notebook}?token={lab.token}")
-    page.wait_for_selector(".jp-Notebook", timeout=timeout)
-    select = page.locator(".jp-Dialog").filter(has_text="Select Kernel")
-    with contextlib.suppress(Exception):          # only if JupyterLab asks for a kernel
-        select.get_by_role("button", name="Select").click(timeout=500)
-    wait_idle(page, timeout)                      # Run All is ignored before that
-    page.get_by_role("menuitem", name="Run", exact=True).click()
-    page.get_by_role("menuitem", name="Run All Cells", exact=True).click()
-    page.wait_for_function(
-        f"([sel, n]) => [...document.querySelectorAll(sel)].filter({PLOT_LOADED}).length >= n",
-        arg=[PLOT, figures], timeout=timeout)
+    wait_until(page, f"the notebook {notebook} to open (.jp-Notebook)",
+               "() => !!document.querySelector('.jp-Notebook')", timeout=timeout)
+    wait_idle(page, timeout)        # before that, Run All would ask for a kernel
+    run_command(page, "notebook:run-all-cells", timeout=timeout)
+    wait_until(page, f"{figures} microsim plot(s) drawn ({PLOT} with its background and "
+               "SVG layers)",
+               f"([sel, n]) => [...document.querySelectorAll(sel)].filter({PLOT_LOADED})"
+               ".length >= n", arg=[PLOT, figures], timeout=timeout)
     wait_idle(page, timeout)
 
 
