@@ -7,12 +7,17 @@ rebuilt, whenever the ``ctrlmodels`` sources or the book's extension change,
 since Jupyter Book keys its cache on the notebooks alone.
 A notebook error or any Sphinx warning fails the build.  The site lands in
 ``OUT/_build/html`` (``book/_build/html`` by default).
+
+``--stored-outputs`` renders the outputs stored in the notebooks instead of executing
+them.  The test run builds the book that way: nbval executes every notebook in the
+same run and fails it unless the stored outputs are what the notebooks print now.
 """
 
 from __future__ import annotations
 
 import argparse
 import hashlib
+import os
 import shutil
 import subprocess
 import sys
@@ -30,13 +35,16 @@ def package_fingerprint() -> str:
     return digest.hexdigest()
 
 
-def build(out: Path = BOOK, capture: bool = False) -> tuple[Path, str]:
+def build(out: Path = BOOK, capture: bool = False,
+          execute: bool = True) -> tuple[Path, str]:
     """Build the book into ``out/_build/html``; return that folder and the build log.
+    With ``execute`` false the pages show the notebooks' stored outputs (the local
+    extension turns myst-nb's execution off).
 
     Raises CalledProcessError (with the log as ``output`` when captured) on failure.
     """
     stamp = out / "_build" / ".ctrlmodels-fingerprint"
-    fingerprint = package_fingerprint()
+    fingerprint = package_fingerprint() + ("" if execute else " stored outputs")
     stale = not stamp.exists() or stamp.read_text() != fingerprint
     if stale:  # re-read and re-execute every page
         shutil.rmtree(out / "_build" / ".jupyter_cache", ignore_errors=True)
@@ -44,7 +52,8 @@ def build(out: Path = BOOK, capture: bool = False) -> tuple[Path, str]:
                "--config", str(BOOK / "_config.yml"), "--toc", str(BOOK / "_toc.yml"),
                "--path-output", str(out), "--warningiserror", "--nitpick", "--keep-going",
                *(["--all"] if stale else [])]
-    done = subprocess.run(command, cwd=ROOT, check=True, text=True,
+    env = dict(os.environ, CTRLMODELS_BOOK_OUTPUTS="executed" if execute else "stored")
+    done = subprocess.run(command, cwd=ROOT, check=True, text=True, env=env,
                           **({"stdout": subprocess.PIPE, "stderr": subprocess.STDOUT}
                              if capture else {}))
     stamp.write_text(fingerprint)
@@ -54,9 +63,11 @@ def build(out: Path = BOOK, capture: bool = False) -> tuple[Path, str]:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=BOOK, help="output folder (default: book)")
+    parser.add_argument("--stored-outputs", action="store_true",
+                        help="show the notebooks' stored outputs; do not execute them")
     args = parser.parse_args()
     try:
-        html, _ = build(args.out)
+        html, _ = build(args.out, execute=not args.stored_outputs)
     except subprocess.CalledProcessError as error:
         return error.returncode
     print(f"The website is in {html}; open {html / 'index.html'}")

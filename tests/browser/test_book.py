@@ -1,8 +1,8 @@
 """The website: it builds without a warning, and its pages work in Chromium without a kernel.
 
-The book is built once per test run (into ``book/_build``, reusing the execution
-cache when neither the notebooks nor ctrlmodels changed) and served on
-127.0.0.1 by a server thread that stops with the module.
+The book is built once per test run (into ``book/_build``) from the notebooks'
+stored outputs, which nbval checks against a fresh execution in the same run, and
+served on 127.0.0.1 by a server thread that stops with the module.
 """
 
 import functools
@@ -32,8 +32,11 @@ MICROSIM_PAGES = ["notebooks/02-series-rlc", *ANIMATED]
 
 @pytest.fixture(scope="module")
 def built_book():
+    # from the stored outputs: nbval runs every notebook in this same test run and fails
+    # it unless they are what the notebooks print now, so executing them again here would
+    # only repeat that work
     try:
-        html, log = build_book.build(capture=True)
+        html, log = build_book.build(capture=True, execute=False)
     except subprocess.CalledProcessError as failure:
         pytest.fail(f"the book build failed:\n{failure.output[-6000:]}")
     return html, log
