@@ -11,12 +11,23 @@ else is computed from them:
 
 Numeric models (``tf()``, ``ss()``) substitute parameter values into these
 results through cached, lambdified functions, so no formula is typed twice.
+
+The solved results are also kept on disk across processes when the environment
+variable ``CTRLMODELS_DERIVATION_CACHE`` names a folder (the test run sets it, so
+its workers, notebook kernels and book build solve each model once): see
+:func:`stored`.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import functools
+import hashlib
+import os
+import pickle
+import stat
+import tempfile
+from pathlib import Path
 
 import numpy as np
 import sympy
@@ -43,6 +54,67 @@ def time_signal(name: str):
 def laplace_signal(name: str):
     """The transform ``Name(s)`` of the signal ``name``."""
     return sympy.Function(laplace_name(name))(s)
+
+
+CACHE_VARIABLE = "CTRLMODELS_DERIVATION_CACHE"
+_SOURCE = Path(__file__).read_bytes()
+
+
+def _canonical(value) -> str:
+    """A text that determines ``value``: sympy's srepr (symbols with their assumptions),
+    dataclasses and tuples field by field, anything else its repr."""
+    if isinstance(value, sympy.Basic):
+        return sympy.srepr(value)
+    if dataclasses.is_dataclass(value):
+        return type(value).__qualname__ + _canonical(
+            tuple(getattr(value, f.name) for f in dataclasses.fields(value)))
+    if isinstance(value, tuple | list):
+        return "(" + ", ".join(_canonical(v) for v in value) + ")"
+    return repr(value)
+
+
+def _cache_folder() -> Path | None:
+    """The folder $CTRLMODELS_DERIVATION_CACHE names, or None when it is unset.
+
+    Raises ValueError if the folder is not this user's own, or others can write to it:
+    it holds pickles, which run code when loaded."""
+    name = os.environ.get(CACHE_VARIABLE)
+    if not name:
+        return None
+    folder = Path(name)
+    info = folder.stat()
+    if not stat.S_ISDIR(info.st_mode) or info.st_uid != os.geteuid() \
+            or info.st_mode & (stat.S_IWGRP | stat.S_IWOTH):
+        raise ValueError(f"{CACHE_VARIABLE}={name!r} must be a folder owned by this user "
+                         "that no one else can write to")
+    return folder
+
+
+def stored(function):
+    """Keep the results of the pure sympy ``function`` in the folder named by
+    $CTRLMODELS_DERIVATION_CACHE, one pickle per call, keyed by this module's source,
+    sympy's version, the function and its arguments (see :func:`_canonical`); without
+    that variable, just call it."""
+    @functools.wraps(function)
+    def from_store(*args):
+        folder = _cache_folder()
+        if folder is None:
+            return function(*args)
+        key = hashlib.sha256(b"\0".join([_SOURCE, sympy.__version__.encode(),
+                                          function.__qualname__.encode(),
+                                          _canonical(args).encode()])).hexdigest()
+        path = folder / f"{key}.pickle"
+        try:
+            with open(path, "rb") as file:
+                return pickle.load(file)
+        except FileNotFoundError:
+            pass
+        result = function(*args)
+        with tempfile.NamedTemporaryFile(dir=folder, delete=False) as file:
+            pickle.dump(result, file)
+        os.replace(file.name, path)      # whole or not at all, even with writers in parallel
+        return result
+    return from_store
 
 
 @functools.cache
@@ -110,6 +182,7 @@ def solve_ratio(equations, unknowns, numerator, denominator):
 
 
 @functools.cache
+@stored
 def transfer_function(laws: Laws, input: str, output: str):
     """Output(s)/Input(s) solved from the laws, other inputs set to zero."""
     laws.signal(input), laws.signal(output)
@@ -137,6 +210,7 @@ def _rates_of_states_only(laws: Laws) -> list:
 
 
 @functools.cache
+@stored
 def state_space(laws: Laws, outputs: tuple[str, ...]):
     """Matrices (A, B, C, D) of the laws, states and inputs in the laws' order."""
     plain = {time_signal(sig.name): sympy.Symbol(sig.name) for sig in laws.signals}
@@ -162,6 +236,7 @@ def state_space(laws: Laws, outputs: tuple[str, ...]):
     return f.jacobian(x), f.jacobian(u), y.jacobian(x), y.jacobian(u)
 
 
+@stored
 def monic_coefficients(expr, variable=s):
     """Numerator and denominator coefficients of a rational ``expr``, denominator monic."""
     num, den = sympy.fraction(sympy.cancel(expr))
