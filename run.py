@@ -4,7 +4,8 @@
     python3 run.py lab            open JupyterLab on notebooks/
     python3 run.py test           every test: unit tests, doctests, nbval over every
                                   notebook, the website and the browser tests
-    python3 run.py test --quick   the unit tests and doctests alone (no notebooks, no browser)
+    python3 run.py test --quick   the unit tests and doctests alone (no notebooks, no browser,
+                                  no test that starts a kernel)
     python3 run.py execute        re-run the notebooks and store their outputs (for authors)
     python3 run.py book           build the website (Jupyter Book) into book/_build/html
     python3 run.py bench          run the benchmarks
@@ -39,8 +40,10 @@ EXTRAS = ("test", "tools")      # the lock holds the package's dependencies and 
 LOCK_OPTIONS = ["--universal", "--python-version", "3.11", "--fork-strategy", "fewest",
                 "--generate-hashes", "--custom-compile-command", "python3 run.py lock"]
 # pytest: the notebooks (nbval) and each browser-test module run whole on one worker
-PYTEST = ["-m", "pytest", "--numprocesses", "auto", "--dist", "loadgroup"]
-QUICK = ["--ignore", "notebooks", "--ignore", "tests/browser"]
+PYTEST = ["-m", "pytest", "--numprocesses", "auto", "--dist", "loadgroup",
+          "--no-loadscope-reorder"]   # in collection order: the browser tests first
+# --quick: no notebooks, no browser, nothing that starts a kernel
+QUICK = ["--ignore", "notebooks", "--ignore", "tests/browser", "-m", "not integration"]
 
 
 def venv_python() -> Path:
@@ -97,7 +100,7 @@ def lock(python: str, extra: list[str]) -> int:
     uv = Path(python).with_name("uv")
     command = [str(uv), "pip", "compile", "pyproject.toml",
                *(f"--extra={name}" for name in EXTRAS), *LOCK_OPTIONS,
-               "--upgrade", *extra, "--output-file", LOCK.name]
+               "--upgrade", "--quiet", *extra, "--output-file", LOCK.name]
     done = subprocess.run(command, cwd=ROOT)
     if done.returncode == 0:
         done = subprocess.run([python, str(ROOT / "tools" / "lockfile.py"), "environment"],

@@ -77,8 +77,10 @@ def main(argv: list[str]) -> int:
     if argv != ["environment"]:
         print(__doc__)
         return 2
-    ENVIRONMENT.write_text(environment_yml(read_lock()))
-    print(f"wrote {ENVIRONMENT.relative_to(ROOT)} from {LOCK.relative_to(ROOT)}")
+    pins = read_lock()
+    ENVIRONMENT.write_text(environment_yml(pins))
+    print(f"{LOCK.relative_to(ROOT)}: {len(pins)} pins; wrote {ENVIRONMENT.relative_to(ROOT)} "
+          "from it (git diff shows what changed)")
     return 0
 
 
