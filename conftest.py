@@ -1,16 +1,61 @@
-"""Test distribution over cores (pytest-xdist, ``--dist loadgroup``, as run.py runs it).
+"""The test run: one folder of solved derivations for all of it, and the distribution of
+tests over cores (pytest-xdist, ``--dist loadgroup``, as run.py runs it).
 
-Unit tests are spread one by one.  What must run whole on one worker is put in a
-group: a notebook's nbval cells (they share one kernel, in order) and a browser-test
-module (its JupyterLab server or built website is a module fixture).
+Every process of the run (xdist workers, nbval's kernels,
+the subprocesses tests start) inherits $CTRLMODELS_DERIVATION_CACHE, a private folder
+(``.venv/derivation-cache`` in run.py's environment, kept between runs; otherwise a
+temporary one), so each model's laws are solved by sympy once
+(``ctrlmodels.derivation.stored``); graded submissions do not see it (the sandbox
+gives them an environment of their own).
+
+Tests are spread one by one, except what must run whole on one worker, which is put
+in a group:
+
+* a notebook's nbval cells (they share one kernel, in order);
+* every test of a module where one test uses a module-scoped fixture (a JupyterLab
+  server, a built website, a graded batch of submissions, executed notebooks): on two
+  workers it would be made twice, and the grading tests count the processes that
+  their module's batch left behind.
 """
 
+import os
+import shutil
+import sys
+import tempfile
+from pathlib import Path
+
 import pytest
+
+from ctrlmodels.derivation import CACHE_VARIABLE
+
+SHARED_SCOPES = ("module", "package", "session")
+
+
+def _shares_a_fixture(item) -> bool:
+    info = getattr(item, "_fixtureinfo", None)
+    return info is not None and any(
+        definition.scope in SHARED_SCOPES and definition.baseid
+        for definitions in info.name2fixturedefs.values() for definition in definitions)
 
 
 @pytest.hookimpl(tryfirst=True)   # before xdist reads the marks
 def pytest_collection_modifyitems(items):
+    whole = {item.path for item in items if item.path.suffix == ".ipynb" or _shares_a_fixture(item)}
     for item in items:
-        path = item.path
-        if path.suffix == ".ipynb" or path.parent.name == "browser":
-            item.add_marker(pytest.mark.xdist_group(path.stem))
+        if item.path in whole:
+            item.add_marker(pytest.mark.xdist_group(item.path.stem))
+
+
+def pytest_configure(config):
+    if hasattr(config, "workerinput") or os.environ.get(CACHE_VARIABLE):
+        return      # an xdist worker (it inherits the folder), or the caller chose one
+    venv = Path(config.rootpath) / ".venv"
+    if Path(sys.prefix).resolve() == venv.resolve():
+        # run.py's environment: kept from run to run (the keys name the sources and sympy)
+        folder = venv / "derivation-cache"
+        folder.mkdir(mode=0o700, exist_ok=True)
+    else:
+        folder = Path(tempfile.mkdtemp(prefix="ctrlmodels-derivations-"))    # mode 700
+        config.add_cleanup(lambda: shutil.rmtree(folder, ignore_errors=True))
+    os.environ[CACHE_VARIABLE] = str(folder)
+    config.add_cleanup(lambda: os.environ.pop(CACHE_VARIABLE, None))

@@ -83,6 +83,7 @@ def test_set_lookup_by_key_and_position_and_points():
         s["no-such-exercise"]
 
 
+@pytest.mark.integration
 def test_importing_the_package_builds_nothing_and_loads_no_display_libraries():
     code = ("import sys, time, ctrlmodels\n"
             "before = set(sys.modules); start = time.perf_counter()\n"
@@ -550,6 +551,7 @@ def page_parts(outputs) -> tuple[str, str]:
     return html[0], js[0]
 
 
+@pytest.mark.integration
 @pytest.mark.parametrize("key", SET_KEYS)
 def test_stored_quiz_embeds_every_question_and_fetches_nothing(stored_quiz_outputs, key):
     html, js = page_parts(stored_quiz_outputs[key])
@@ -575,6 +577,7 @@ print(json.dumps([re.match(r'<div id="(\\w+)"', html).group(1) for html in outpu
 """
 
 
+@pytest.mark.integration
 def test_quiz_output_is_the_same_on_every_run_but_unique_on_a_page():
     runs = [subprocess.run([sys.executable, "-c", QUIZ_IDS], capture_output=True, text=True,
                            check=True).stdout for _ in range(2)]
@@ -584,6 +587,7 @@ def test_quiz_output_is_the_same_on_every_run_but_unique_on_a_page():
 
 
 @pytest.mark.skipif(shutil.which("node") is None, reason="node runs the page's JavaScript")
+@pytest.mark.integration
 @pytest.mark.parametrize("key", SET_KEYS)
 def test_stored_quiz_answers_right_and_wrong_in_the_page(stored_quiz_outputs, key, tmp_path):
     html, js = page_parts(stored_quiz_outputs[key])

@@ -25,6 +25,8 @@ sys.path.insert(0, str(ROOT))
 
 from instructor import assign, grade, sandbox, source  # noqa: E402
 
+pytestmark = pytest.mark.integration   # runs kernels: not in run.py test --quick
+
 SOURCE = ROOT / "instructor" / "sources" / "01-circuits-and-mechanics.ipynb"
 TIMEOUT, CELL_TIMEOUT, JOBS = 20, 10, 2     # a cell importing ctrlmodels can take 5 s under load
 ISOLATED = os.geteuid() == 0 or shutil.which("bwrap") is not None

@@ -5,6 +5,9 @@ import sys
 from pathlib import Path
 
 import nbformat
+import pytest
+
+pytestmark = pytest.mark.integration   # runs kernels: not in run.py test --quick
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOK = ROOT / "notebooks" / "01-first-order-circuits.ipynb"
