@@ -337,13 +337,26 @@ def plot_digest(scope) -> str:
     return hashlib.sha1(png).hexdigest()
 
 
+# Resolves true once something in the plot element ``p`` changes (a node added or
+# removed, an attribute set) within ``limit`` ms, false if nothing does.
+PLOT_MUTATED = """(p, limit) => new Promise(done => {
+  const observer = new MutationObserver(() => { observer.disconnect(); done(true); });
+  observer.observe(p, {subtree: true, childList: true, attributes: true});
+  setTimeout(() => { observer.disconnect(); done(false); }, limit);
+})"""
+
+
 def wait_plot_change(scope, before: str, timeout: float = 10.0) -> str:
     """Wait until the plot's pixels differ from the digest ``before`` (at most ``timeout``
-    seconds), then until the plot settles; the digest after that."""
+    seconds), then until the plot settles; the digest after that.  Between looks at the
+    pixels it waits for the plot's DOM to change, so a slow kernel costs no screenshots."""
     deadline = time.monotonic() + timeout
-    while plot_digest(scope) == before:
-        if time.monotonic() > deadline:
+    while True:
+        settle_plot(scope)
+        after = plot_digest(scope)
+        if after != before:
+            return after
+        left = deadline - time.monotonic()
+        if left <= 0:
             raise AssertionError(f"the plot did not change within {timeout} s")
-        time.sleep(0.03)
-    settle_plot(scope)
-    return plot_digest(scope)
+        scope.locator(PLOT).first.evaluate(PLOT_MUTATED, 1000 * left)

@@ -244,6 +244,22 @@ def test_a_one_step_move_is_shown_before_the_kernel_answers(lab, browser):
         lab_driver.shutdown_kernels(lab)
 
 
+def test_the_driver_fails_naming_what_it_waited_for(lab, browser):
+    """The driver runs cells by command id, not by menu label; a command JupyterLab does
+    not have fails in the time given, with its id in the message."""
+    page = browser.new_page()
+    try:
+        page.goto(f"{lab.base}/doc/tree/02-series-rlc.ipynb?token={lab.token}")
+        with pytest.raises(AssertionError, match=r"gave up after 2 s waiting for JupyterLab's "
+                                                 r"command 'notebook:no-such-command'"):
+            lab_driver.run_command(page, "notebook:no-such-command", timeout=2_000)
+        assert page.evaluate("() => window.jupyterapp.commands.hasCommand("
+                             "'notebook:run-all-cells')")
+    finally:
+        page.close()
+        lab_driver.shutdown_kernels(lab)
+
+
 def test_a_hidpi_screen_gets_a_sharp_background(lab, browser):
     """On a screen of 2 device pixels per CSS pixel the browser asks for, and shows, a
     background PNG of twice the plot's size in each direction."""
