@@ -43,7 +43,8 @@ LOCK_OPTIONS = ["--universal", "--python-version", "3.11", "--fork-strategy", "f
 PYTEST = ["-m", "pytest", "--numprocesses", "auto", "--dist", "loadgroup",
           "--no-loadscope-reorder"]   # in collection order: the browser tests first
 # --quick: no notebooks, no browser, nothing that starts a kernel
-QUICK = ["--ignore", "notebooks", "--ignore", "tests/browser", "-m", "not integration"]
+# (paths, not --ignore: pytest does not ignore its testpaths themselves)
+QUICK = ["tests", "ctrlmodels", "--ignore", "tests/browser", "-m", "not integration"]
 
 
 def venv_python() -> Path:

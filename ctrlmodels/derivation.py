@@ -12,7 +12,7 @@ else is computed from them:
 Numeric models (``tf()``, ``ss()``) substitute parameter values into these
 results through cached, lambdified functions, so no formula is typed twice.
 
-The solved results are also kept on disk across processes when the environment
+The solved symbolic results are also kept on disk across processes when the environment
 variable ``CTRLMODELS_DERIVATION_CACHE`` names a folder (the test run sets it, so
 its workers, notebook kernels and book build solve each model once): see
 :func:`stored`.
@@ -236,7 +236,6 @@ def state_space(laws: Laws, outputs: tuple[str, ...]):
     return f.jacobian(x), f.jacobian(u), y.jacobian(x), y.jacobian(u)
 
 
-@stored
 def monic_coefficients(expr, variable=s):
     """Numerator and denominator coefficients of a rational ``expr``, denominator monic."""
     num, den = sympy.fraction(sympy.cancel(expr))
@@ -246,11 +245,17 @@ def monic_coefficients(expr, variable=s):
             [sympy.simplify(c / lead) for c in den.all_coeffs()])
 
 
+@stored
+def _monic_transfer_function(laws: Laws, input: str, output: str):
+    """``monic_coefficients`` of the laws' transfer function (stored: it simplifies)."""
+    return monic_coefficients(transfer_function(laws, input, output))
+
+
 @functools.cache
 def coefficient_function(model_class, input: str, output: str):
     """A fast function of the parameter values returning monic (num, den) arrays."""
     names = list(model_class.parameters())
-    num, den = monic_coefficients(transfer_function(model_class.laws(), input, output))
+    num, den = _monic_transfer_function(model_class.laws(), input, output)
     fn = sympy.lambdify([parameter_symbols(model_class)[n] for n in names],
                         [num, den], modules="numpy")
     def coefficients(values):

@@ -9,8 +9,8 @@ import pytest
 import sympy
 
 import ctrlmodels
-from ctrlmodels.derivation import CACHE_VARIABLE, monic_coefficients, state_space, \
-    transfer_function
+from ctrlmodels.derivation import (CACHE_VARIABLE, _monic_transfer_function,
+                                   monic_coefficients, state_space, transfer_function)
 from ctrlmodels.lumped import LumpedModel
 
 MODELS = [m for m in (getattr(ctrlmodels, n) for n in ctrlmodels.__all__)
@@ -51,9 +51,9 @@ def test_stored_and_read_back_results_are_the_solved_ones(store, model):
     matrices = unstored(state_space)(laws, outputs)
     assert from_store(state_space)(laws, outputs) == matrices
     assert from_store(state_space)(laws, outputs) == matrices
-    coefficients = monic_coefficients.__wrapped__(solved)            # not functools-cached
-    assert monic_coefficients(solved) == coefficients
-    assert monic_coefficients(solved) == coefficients
+    coefficients = monic_coefficients(solved)
+    assert _monic_transfer_function(laws, *io) == coefficients
+    assert _monic_transfer_function(laws, *io) == coefficients
     assert len(list(store.glob("*.pickle"))) == 3
 
 
@@ -66,6 +66,11 @@ def test_a_stored_result_is_read_instead_of_solved(store):
     assert from_store(transfer_function)(laws, "v_in", "i") != 42     # another key
     other = ctrlmodels.RCCircuit.laws()
     assert from_store(transfer_function)(other, other.inputs[0], "v_C") != 42
+
+
+def test_numeric_transfer_functions_are_not_stored(store):
+    ctrlmodels.ActiveLowPass(R_in=1e3, R_f=10e3, C_f=0.1e-6).tf()   # monic_coefficients of numbers
+    assert list(store.iterdir()) == []
 
 
 def test_without_the_variable_nothing_is_stored(tmp_path, monkeypatch):
