@@ -25,7 +25,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -39,12 +39,13 @@ EXTRAS = ("test", "tools")      # the lock holds the package's dependencies and 
 # of each package wherever one serves them all
 LOCK_OPTIONS = ["--universal", "--python-version", "3.11", "--fork-strategy", "fewest",
                 "--generate-hashes", "--custom-compile-command", "python3 run.py lock"]
-# pytest: the notebooks (nbval) and each browser-test module run whole on one worker
+# pytest over every core; conftest.py says which tests stay together on one worker
 PYTEST = ["-m", "pytest", "--numprocesses", "auto", "--dist", "loadgroup",
           "--no-loadscope-reorder"]   # in collection order: the browser tests first
-# --quick: no notebooks, no browser, nothing that starts a kernel
-# (paths, not --ignore: pytest does not ignore its testpaths themselves)
-QUICK = ["tests", "ctrlmodels", "--ignore", "tests/browser", "-m", "not integration"]
+# --quick: no notebooks, no browser, nothing that starts a kernel (over these paths unless
+# the caller names some: pytest does not --ignore its testpaths themselves)
+QUICK_PATHS = ["tests", "ctrlmodels"]
+QUICK = ["--ignore", "tests/browser", "-m", "not integration"]
 
 
 def venv_python() -> Path:
@@ -54,12 +55,6 @@ def venv_python() -> Path:
 def _pip(*args: str, quiet: bool = True, **kwargs) -> subprocess.CompletedProcess:
     return subprocess.run([str(venv_python()), "-m", "pip", *(["--quiet"] if quiet else []),
                            *args], check=True, **kwargs)
-
-
-def _locked_names() -> set[str]:
-    """The package names of the lock, normalized (PEP 503)."""
-    names = re.findall(r"^([A-Za-z0-9][A-Za-z0-9._-]*)==", LOCK.read_text(), re.M)
-    return {re.sub(r"[-_.]+", "-", name).lower() for name in names}
 
 
 def ensure_environment() -> Path:
@@ -82,10 +77,13 @@ def ensure_environment() -> Path:
           flush=True)
     _pip("install", "--require-hashes", "--no-deps", "--only-binary", ":all:",
          "--requirement", str(LOCK))
+    sys.path.insert(0, str(ROOT / "tools"))
+    import lockfile     # standard library only, so this Python can read the lock
+
     installed = json.loads(_pip("list", "--format=json", quiet=False,
                                 capture_output=True, text=True).stdout)
-    extraneous = {re.sub(r"[-_.]+", "-", d["name"]).lower() for d in installed} \
-        - _locked_names() - {"ctrlmodels"}
+    extraneous = {lockfile.canonical(d["name"]) for d in installed} \
+        - {lockfile.canonical(pin.name) for pin in lockfile.read_lock()} - {"ctrlmodels"}
     if extraneous:
         _pip("uninstall", "--yes", *sorted(extraneous))
     _pip("install", "--no-deps", "--no-build-isolation", "--editable", str(ROOT))
@@ -98,8 +96,10 @@ def lock(python: str, extra: list[str]) -> int:
     """Re-resolve the lock at the newest versions pyproject.toml allows (``extra`` goes to
     ``uv pip compile``: ``--exclude-newer DATE``, ``--no-upgrade``, ``-P NAME``, ...), then
     write environment.yml from it."""
-    uv = Path(python).with_name("uv")
-    command = [str(uv), "pip", "compile", "pyproject.toml",
+    uv = shutil.which("uv", path=str(Path(python).parent))    # uv, or uv.exe on Windows
+    if uv is None:
+        sys.exit(f"uv is missing from {VENV}: it comes with the lock's 'tools' extra")
+    command = [uv, "pip", "compile", "pyproject.toml",
                *(f"--extra={name}" for name in EXTRAS), *LOCK_OPTIONS,
                "--upgrade", "--quiet", *extra, "--output-file", LOCK.name]
     done = subprocess.run(command, cwd=ROOT)
@@ -109,6 +109,12 @@ def lock(python: str, extra: list[str]) -> int:
     return done.returncode
 
 
+def _quick(extra: list[str]) -> list[str]:
+    """pytest's arguments for ``test --quick``, given the caller's ``extra`` ones."""
+    named = any((ROOT / a.split("::")[0]).exists() for a in extra if not a.startswith("-"))
+    return QUICK + ([] if named else QUICK_PATHS)
+
+
 def main(argv: list[str]) -> int:
     task, *extra = argv or ["help"]
     tasks = {
@@ -116,7 +122,7 @@ def main(argv: list[str]) -> int:
                 *([] if any(a.startswith(("--notebook-dir", "--ServerApp.root_dir"))
                             for a in extra) else ["--notebook-dir", str(ROOT / "notebooks")]),
                 *(["--allow-root"] if hasattr(os, "geteuid") and os.geteuid() == 0 else [])],
-        "test": [*PYTEST, *(QUICK if "--quick" in extra else [])],
+        "test": [*PYTEST, *(_quick(extra) if "--quick" in extra else [])],
         "execute": [str(ROOT / "tools" / "execute_notebooks.py")],
         "book": [str(ROOT / "tools" / "build_book.py")],
         "bench": [str(ROOT / "benchmarks" / "run_all.py")],

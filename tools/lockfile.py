@@ -35,6 +35,12 @@ class Pin:
         return f"{self.name}=={self.version}" + (f" ; {self.marker}" if self.marker else "")
 
 
+def canonical(name: str) -> str:
+    """A package name as the registry compares it (PEP 503): ``Jupyter_Book`` is
+    ``jupyter-book``."""
+    return re.sub(r"[-_.]+", "-", name).lower()
+
+
 def read_lock(text: str | None = None) -> list[Pin]:
     """The pins of the lock (``text``, or ``requirements.lock``), in its order.
 
