@@ -14,7 +14,7 @@ results through cached, lambdified functions, so no formula is typed twice.
 
 The solved symbolic results are also kept on disk across processes when the environment
 variable ``CTRLMODELS_DERIVATION_CACHE`` names a folder (the test run sets it, so
-its workers, notebook kernels and book build solve each model once): see
+its workers, notebook kernels and subprocesses solve each model once): see
 :func:`stored`.
 """
 
@@ -111,7 +111,11 @@ def stored(function):
             pass
         result = function(*args)
         with tempfile.NamedTemporaryFile(dir=folder, delete=False) as file:
-            pickle.dump(result, file)
+            try:
+                pickle.dump(result, file)
+            except OSError:              # a full disk costs the store, not the result
+                os.unlink(file.name)
+                return result
         os.replace(file.name, path)      # whole or not at all, even with writers in parallel
         return result
     return from_store

@@ -17,11 +17,6 @@ MODELS = [m for m in (getattr(ctrlmodels, n) for n in ctrlmodels.__all__)
           if isinstance(m, type) and issubclass(m, LumpedModel)]
 
 
-def unstored(function):
-    """The plain function behind functools.cache and the disk store."""
-    return function.__wrapped__.__wrapped__
-
-
 def from_store(function):
     """The function through the disk store, past functools.cache."""
     return function.__wrapped__
@@ -42,19 +37,17 @@ def test_every_lumped_model_is_covered():
 
 @pytest.mark.parametrize("model", MODELS, ids=lambda m: m.__name__)
 def test_stored_and_read_back_results_are_the_solved_ones(store, model):
-    laws = model.laws()
-    io = (model.default_input, model.default_output)
-    solved = unstored(transfer_function)(laws, *io)
-    assert from_store(transfer_function)(laws, *io) == solved      # solved, then stored
-    assert from_store(transfer_function)(laws, *io) == solved      # read back
-    outputs = (model.default_output,)
-    matrices = unstored(state_space)(laws, outputs)
-    assert from_store(state_space)(laws, outputs) == matrices
-    assert from_store(state_space)(laws, outputs) == matrices
-    coefficients = monic_coefficients(solved)
-    assert _monic_transfer_function(laws, *io) == coefficients
-    assert _monic_transfer_function(laws, *io) == coefficients
-    assert len(list(store.glob("*.pickle"))) == 3
+    """The first call solves (the store is empty) and stores; the second reads the pickle."""
+    laws, io, outputs = model.laws(), (model.default_input, model.default_output), \
+        (model.default_output,)
+    calls = [(transfer_function.__wrapped__, (laws, *io)),
+             (state_space.__wrapped__, (laws, outputs)),
+             (_monic_transfer_function, (laws, *io))]
+    for function, args in calls:
+        solved = function(*args)
+        assert function(*args) == solved
+    assert len(list(store.glob("*.pickle"))) == len(calls)
+    assert calls[2][0](*calls[2][1]) == monic_coefficients(calls[0][0](*calls[0][1]))
 
 
 def test_a_stored_result_is_read_instead_of_solved(store):
@@ -77,7 +70,7 @@ def test_without_the_variable_nothing_is_stored(tmp_path, monkeypatch):
     monkeypatch.delenv(CACHE_VARIABLE, raising=False)
     laws = ctrlmodels.RCCircuit.laws()
     assert from_store(transfer_function)(laws, laws.inputs[0], "v_C") \
-        == unstored(transfer_function)(laws, laws.inputs[0], "v_C")
+        == transfer_function.__wrapped__.__wrapped__(laws, laws.inputs[0], "v_C")
     assert list(tmp_path.iterdir()) == []
 
 
