@@ -57,7 +57,12 @@ def laplace_signal(name: str):
 
 
 CACHE_VARIABLE = "CTRLMODELS_DERIVATION_CACHE"
-_SOURCE = Path(__file__).read_bytes()
+
+
+@functools.cache
+def _source() -> bytes:
+    """This module's source, part of every stored result's key (read once, when first used)."""
+    return Path(__file__).read_bytes()
 
 
 def _canonical(value) -> str:
@@ -100,7 +105,7 @@ def stored(function):
         folder = _cache_folder()
         if folder is None:
             return function(*args)
-        key = hashlib.sha256(b"\0".join([_SOURCE, sympy.__version__.encode(),
+        key = hashlib.sha256(b"\0".join([_source(), sympy.__version__.encode(),
                                           function.__qualname__.encode(),
                                           _canonical(args).encode()])).hexdigest()
         path = folder / f"{key}.pickle"
