@@ -44,6 +44,7 @@ sphinx:
   extra_extensions: [sphinx-mathjax-offline]   # MathJax from the book's own _static folder
   local_extensions:
     offline_book: _ext                         # (next to this file) drops the unused thebe scripts
+    live_microsims: _ext                       # the microsims live in the page, from local files
   recursive_update: true                       # merge the settings below into Jupyter Book's
   config:
     html_context:
@@ -52,7 +53,7 @@ sphinx:
     myst_heading_anchors: 3       # links from the concept list land on section headings
     myst_update_mathjax: false    # the MathJax settings below are complete
     nb_render_markdown_format: myst   # Markdown outputs keep their tables and $math$
-    nb_ipywidgets_js: {}          # no widget JavaScript from a CDN; microsims show their static view
+    nb_ipywidgets_js: {}          # no widget JavaScript from a CDN: live_microsims loads its own
     nb_mime_priority_overrides:
       - [html, application/vnd.jupyter.widget-view+json, null]
     html_show_copyright: false

@@ -28,11 +28,30 @@ BOOK = ROOT / "book"
 
 
 def package_fingerprint() -> str:
-    """A hash of the sources the pages depend on beyond the notebooks: ctrlmodels, book/_ext."""
+    """A hash of the sources the pages depend on beyond the notebooks: ctrlmodels (its
+    Python and the microsims' JavaScript), book/_ext and the widget manager's lock."""
     digest = hashlib.sha256()
-    for path in sorted([*(ROOT / "ctrlmodels").rglob("*.py"), *(BOOK / "_ext").glob("*.py")]):
+    for path in sorted([*(ROOT / "ctrlmodels").rglob("*.py"), *(ROOT / "ctrlmodels").rglob("*.js"),
+                        *(BOOK / "_ext").glob("*.py"), BOOK / "package-lock.json"]):
         digest.update(path.relative_to(ROOT).as_posix().encode() + b"\0" + path.read_bytes())
     return digest.hexdigest()
+
+
+def ensure_widget_manager() -> None:
+    """Install the npm packages the live microsims load (book/package-lock.json, exactly)
+    into book/node_modules, unless that lock is installed already."""
+    lock = BOOK / "package-lock.json"
+    stamp = BOOK / "node_modules" / ".ctrlmodels-installed-from"
+    wanted = hashlib.sha256(lock.read_bytes()).hexdigest()
+    if stamp.exists() and stamp.read_text() == wanted:
+        return
+    npm = shutil.which("npm")
+    if npm is None:
+        raise FileNotFoundError("npm is missing: the website's widget manager comes from npm "
+                                "(book/package.json); install Node.js")
+    subprocess.run([npm, "ci", "--prefix", str(BOOK), "--no-audit", "--no-fund",
+                    "--ignore-scripts", "--loglevel", "error"], check=True)
+    stamp.write_text(wanted)
 
 
 def build(out: Path = BOOK, capture: bool = False,
@@ -43,6 +62,7 @@ def build(out: Path = BOOK, capture: bool = False,
 
     Raises CalledProcessError (with the log as ``output`` when captured) on failure.
     """
+    ensure_widget_manager()
     stamp = out / "_build" / ".ctrlmodels-fingerprint"
     fingerprint = package_fingerprint() + ("" if execute else " stored outputs")
     stale = not stamp.exists() or stamp.read_text() != fingerprint

@@ -4,28 +4,29 @@ Three layers, each testable without a browser:
 
 * the model, :class:`ctrlmodels.SeriesRLC`;
 * :func:`rlc_step_response`, parameters in, arrays and readouts out;
-* :class:`RLCExplorer`, sliders and one figure whose artists are updated in place.
+* :class:`RLCExplorer`, the widget the browser draws (``js/rlc_explorer.js``).
 """
 
 from __future__ import annotations
 
 import dataclasses
-import math
+import functools
+import re
 
-import ipywidgets as widgets
 import numpy as np
 import schemdraw
 import schemdraw.elements as elm
-from matplotlib.lines import Line2D
+import traitlets
+from matplotlib.figure import Figure
 
 from .. import analysis
 from ..electrical import SeriesRLC
-from ._view import (REGIME_COLORS, Blitter, MicrosimView, eng, html_table, log_slider, new_figure,
-                    nice_ceiling, plot_first, side_by_side, static_panel, time_unit)
+from ._browser import Microsim, Parameter
+from ._codegen import constants, critical_value_js, state_space_js, transfer_function_js
+from ._view import REGIME_COLORS, eng, new_figure, nice_ceiling, time_unit
 
 DEFAULTS = {"R": 100.0, "L": 0.1, "C": 10e-6}
 RANGES = {"R": (1.0, 1000.0), "L": (1e-3, 1.0), "C": (0.1e-6, 100e-6)}  # SI units
-C_DISPLAY = 1e-6   # the C slider reads in µF
 
 
 @dataclasses.dataclass(frozen=True)
@@ -75,160 +76,62 @@ def format_pole(p: complex) -> str:
     return f"{p.real:.4g} {'+' if p.imag > 0 else '−'} j{abs(p.imag):.4g}"
 
 
-class RLCExplorer(MicrosimView):
+class RLCExplorer(Microsim):
     """RLC Circuit Response Explorer: drag R, L, C and watch the step response.
 
     Parameters
     ----------
     R : float
-        Initial resistance [Ω], 1 to 1000.
+        Resistance [Ω], 1 to 1000.
     L : float
-        Initial inductance [H], 0.001 to 1.
+        Inductance [H], 0.001 to 1.
     C : float
-        Initial capacitance [F], 0.1e-6 to 100e-6.
+        Capacitance [F], 0.1e-6 to 100e-6.
 
-    ``update(R=..., L=..., C=...)`` sets the sliders from code; ``readouts``
-    holds the numbers shown; ``lines`` the plotted artists.
+    The browser draws it (``js/rlc_explorer.js``).  ``update(R=..., L=..., C=...)``
+    sets the parameters from code; ``readouts`` holds the numbers the page shows, as
+    the Python model computes them; ``show_poles`` switches the s-plane inset.
     """
 
-    RANGES = RANGES
-    READOUTS = ("schematic_html", "readout_html")
-    SLIDER_SCALE = {"C": C_DISPLAY}
+    SCRIPT = "rlc_explorer.js"
+    R = Parameter(DEFAULTS["R"], *RANGES["R"], "Ω")
+    L = Parameter(DEFAULTS["L"], *RANGES["L"], "H")
+    C = Parameter(DEFAULTS["C"], *RANGES["C"], "F")
+    show_poles = traitlets.Bool(True).tag(sync=True)
 
-    def __init__(self, R: float = DEFAULTS["R"], L: float = DEFAULTS["L"],
-                 C: float = DEFAULTS["C"]):
-        self.model = SeriesRLC(R=R, L=L, C=C)
-        for name in ("R", "L", "C"):
-            self.check_range(name, getattr(self.model, name))
-        self.sliders = {
-            "R": log_slider("R [Ω]", R, *RANGES["R"]),
-            "L": log_slider("L [H]", L, *RANGES["L"]),
-            "C": log_slider("C [µF]", C / C_DISPLAY, *(x / C_DISPLAY for x in RANGES["C"])),
-        }
-        self.reset_button = widgets.Button(description="Reset", icon="undo",
-                                           tooltip="Back to R = 100 Ω, L = 0.1 H, C = 10 µF")
-        self.pole_toggle = widgets.ToggleButton(value=True, description="s-plane poles",
-                                                icon="crosshairs")
-        self.readout_html = widgets.HTML()
-        self._build_figure()
-        self._span = None
-        self._render(self.model)
-        self._watch_sliders()
-        self.reset_button.on_click(lambda _: self.reset())
-        self.pole_toggle.observe(self._on_toggle, names="value")
+    @classmethod
+    def physics(cls) -> str:
+        return constants("PHYSICS", ss=state_space_js(SeriesRLC, ("v_C",)),
+                         tf=transfer_function_js(SeriesRLC, "v_in", "v_C"),
+                         criticalR=critical_value_js(SeriesRLC, "R"))
 
-    # ------------------------------------------------------------------ figure
-    def _build_figure(self):
-        fig = self.fig = new_figure((7.4, 3.6))
-        ax = self.ax = fig.add_axes(AXES_WITH_POLES)
-        ax.set_ylim(-0.05, Y_TOP)
-        ax.set_ylabel("capacitor voltage $v_C$ [V]")
-        ax.set_title("Step response of the capacitor voltage", fontsize=10, loc="left")
-        ax.axhspan(1 - analysis.SETTLING_BAND, 1 + analysis.SETTLING_BAND, color="0.85",
-                   zorder=0, label="±2 % band")
-        self.reference, = ax.plot([0, 1], [1, 1], "--", color="0.3", lw=1, label="1 V step")
-        self.response, = ax.plot([], [], lw=2.2)
-        self.peak_marker, = ax.plot([], [], "v", ms=8, color="k", label="peak")
-        self.settling_line, = ax.plot([], [], ":", color="k", lw=1.4, label="settling (2 %)")
-        ax.add_artist(ax.legend(loc="upper left", fontsize=7.5, framealpha=0.9, ncols=2))
-        regime_key = [Line2D([], [], color=color, lw=2.2,
-                             label=name.replace("critically damped", "critical"))
-                      for name, color in REGIME_COLORS.items()]
-        ax.legend(handles=regime_key, loc="upper right", fontsize=7.5, framealpha=0.9, ncols=2)
-        ax.grid(alpha=0.3)
+    def settings(self) -> dict:
+        return {**super().settings(), "colors": REGIME_COLORS, "dashes": REGIME_DASHES,
+                "tolerance": analysis.ZETA_TOLERANCE, "band": analysis.SETTLING_BAND,
+                "steps_per_decade": STEPS_PER_DECADE, "y_top": Y_TOP,
+                "schematic": schematic_template(), "critical_note": critical_label(),
+                "readout_labels": [label for label, _ in readout_rows(self.response_data)]}
 
-        pz = self.pole_ax = fig.add_axes((0.765, 0.3, 0.22, 0.46))
-        pz.set_title("poles on the s-plane\n(s/ω$_n$, unit circle)", fontsize=8)
-        theta = np.linspace(np.pi / 2, 3 * np.pi / 2, 100)
-        pz.plot(np.cos(theta), np.sin(theta), color="0.6", lw=0.8)
-        pz.axhline(0, color="0.5", lw=0.6)
-        pz.axvline(0, color="0.5", lw=0.6)
-        pz.set_xlim(-2.6, 0.4)
-        pz.set_ylim(-1.3, 1.3)
-        pz.set_aspect("equal")
-        pz.tick_params(labelsize=7)
-        self.pole_markers, = pz.plot([], [], "x", ms=8, mew=2)
-        self.offscale_marker, = pz.plot([], [], "<", ms=6, color="k")
+    @property
+    def model(self) -> SeriesRLC:
+        return SeriesRLC(R=self.R, L=self.L, C=self.C)
 
-        self.lines = {"response": self.response, "reference": self.reference,
-                      "peak": self.peak_marker, "settling": self.settling_line,
-                      "poles": self.pole_markers}
-        self.blitter = Blitter(fig, [self.response, self.peak_marker, self.settling_line,
-                                     self.pole_markers, self.offscale_marker])
-        self.schematic_html = widgets.HTML()
-
-    # ------------------------------------------------------------------ updates
-    def reset(self) -> None:
-        """Back to the default circuit."""
-        self.update(**DEFAULTS)
-
-    def _render_values(self, values: dict[str, float]) -> None:
-        self._render(dataclasses.replace(self.model, **values))
-
-    def _on_toggle(self, change):
-        self.pole_ax.set_visible(change["new"])
-        self.ax.set_position(AXES_WITH_POLES if change["new"] else AXES_ALONE)
-        self.blitter.full_redraw()
-
-    @plot_first
-    def _render(self, model: SeriesRLC) -> None:
-        self.model = model
-        span = self._span if self._span and keeps_span(model, self._span) else None
-        r = self.response_data = rlc_step_response(model, span)
-        scale, unit = time_unit(r.span)
-        color = REGIME_COLORS[r.damping]
-        self.response.set_data(r.timepts / scale, r.v_C)
-        self.response.set_color(color)
-
-        m = r.metrics
-        if r.damping in ("underdamped", "undamped") and m.peak_time <= r.span:
-            self.peak_marker.set_data([m.peak_time / scale], [m.peak])
-        else:
-            self.peak_marker.set_data([], [])
-        if math.isfinite(m.settling_time) and m.settling_time <= r.span:
-            self.settling_line.set_data([m.settling_time / scale] * 2, [-0.05, 2.05])
-        else:
-            self.settling_line.set_data([], [])
-
-        normalized = r.poles / r.wn
-        offscale = normalized.real < POLE_AXIS_LEFT
-        self.pole_markers.set_data(normalized.real[~offscale], normalized.imag[~offscale])
-        self.pole_markers.set_color(color)
-        self.offscale_marker.set_data([POLE_AXIS_LEFT + 0.08] * offscale.sum(),
-                                      normalized.imag[offscale])
-
-        self.schematic_html.value = schematic_svg(model)
-        self.readout_html.value = readout_table(r)
-
-        if r.span != self._span:        # new time axis: redraw everything once
-            self.blitter.new_axes()
-            self._span = r.span
-            self.ax.set_xlim(0, r.span / scale)
-            self.ax.set_xlabel(f"time t [{unit}]")
-            self.reference.set_data([0, r.span / scale], [1, 1])
-            self.blitter.full_redraw()
-        else:
-            self.blitter.update()
+    @property
+    def response_data(self) -> RLCResponse:
+        return rlc_step_response(self.model)
 
     @property
     def readouts(self) -> dict:
-        """The numbers the panel shows, unformatted (SI units)."""
+        """The numbers the page shows, from the Python model (SI units)."""
         r = self.response_data
         return {"R": r.model.R, "L": r.model.L, "C": r.model.C, "wn": r.wn, "zeta": r.zeta,
                 "damping": r.damping, "poles": r.poles, "overshoot": r.metrics.overshoot,
                 "peak_time": r.metrics.peak_time, "settling_time": r.metrics.settling_time,
                 "span": r.span}
 
-    # ------------------------------------------------------------------ display
-    @property
-    def widget(self) -> widgets.Widget:
-        """The whole microsim as one ipywidgets box."""
-        canvas = self.blitter.widget
-        panel = widgets.VBox([self.schematic_html, self.readout_html],
-                             layout=widgets.Layout(margin="0 0 0 12px"))
-        controls = widgets.HBox([widgets.VBox(list(self.sliders.values())),
-                                 widgets.VBox([self.reset_button, self.pole_toggle])])
-        return widgets.VBox([side_by_side(canvas, panel), controls])
+    def readout_rows(self) -> list[tuple[str, str]]:
+        """The parameter panel's rows, (label, text), as the page shows them."""
+        return readout_rows(self.response_data)
 
     def __repr__(self) -> str:
         r = self.response_data
@@ -236,49 +139,80 @@ class RLCExplorer(MicrosimView):
                 f"L = {eng(r.model.L, 'H')}, C = {eng(r.model.C, 'F')}; "
                 f"ωn = {r.wn:.4g} rad/s, ζ = {r.zeta:.4g} ({r.damping})")
 
-    def static_html(self) -> str:
-        """The microsim as it stands, as HTML that needs no kernel."""
-        return static_panel(self.blitter.png(), self.schematic_html.value,
-                            self.readout_html.value)
+    def alt_text(self) -> str:
+        r = self.response_data
+        return (f"Step response of the capacitor voltage of a series RLC circuit with "
+                f"R = {eng(r.model.R, 'Ω')}, L = {eng(r.model.L, 'H')}, C = {eng(r.model.C, 'F')}: "
+                f"{r.damping}, ζ = {r.zeta:.4g}, ωn = {r.wn:.4g} rad/s, over {eng(r.span, 's')}.")
+
+    def static_figure(self) -> Figure:
+        """The step response and the poles as a matplotlib figure (no JavaScript needed)."""
+        r = self.response_data
+        fig = new_figure((7.4, 3.4))
+        ax = fig.add_axes((0.085, 0.15, 0.6, 0.75))
+        scale, unit = time_unit(r.span)
+        ax.axhspan(1 - analysis.SETTLING_BAND, 1 + analysis.SETTLING_BAND, color="0.85")
+        ax.plot([0, r.span / scale], [1, 1], "--", color="0.3", lw=1, label="1 V step")
+        ax.plot(r.timepts / scale, r.v_C, lw=2.2, color=REGIME_COLORS[r.damping],
+                dashes=REGIME_DASHES[r.damping] or (None, None), label=r.damping)
+        ax.set(xlim=(0, r.span / scale), xlabel=f"time t [{unit}]",
+               ylabel="capacitor voltage $v_C$ [V]")
+        ax.legend(loc="upper right", fontsize=8)
+        ax.grid(alpha=0.3)
+        text = "\n".join(f"{label}: {value}" for label, value in readout_rows(r)
+                          if "<" not in label + value)
+        fig.text(0.71, 0.88, text, va="top", fontsize=8, family="DejaVu Sans")
+        return fig
 
 
-POLE_AXIS_LEFT = -2.5
-AXES_WITH_POLES = (0.085, 0.14, 0.63, 0.77)
-AXES_ALONE = (0.085, 0.14, 0.895, 0.77)
-Y_TOP = 2.6
+Y_TOP = 2.6                   # [V] the plot's top
+STEPS_PER_DECADE = 50         # the log sliders' resolution
+# a second cue beside the colour: the response's dash pattern per regime (points; None solid)
+REGIME_DASHES = {"overdamped": [7, 3], "critically damped": [7, 2, 1.5, 2],
+                 "underdamped": None, "undamped": [1.5, 2]}
 
 
-def readout_table(r: RLCResponse) -> str:
-    """The parameter panel as an HTML table."""
+def critical_label() -> str:
+    return f"critically damped: |ζ − 1| ≤ {analysis.ZETA_TOLERANCE:g}"
+
+
+def readout_rows(r: RLCResponse) -> list[tuple[str, str]]:
+    """The parameter panel, (label, value) as plain text, as the page shows it."""
     m = r.metrics
-    rows = [
+    return [
         ("R, L, C", f"{eng(r.model.R, 'Ω')}, {eng(r.model.L, 'H')}, {eng(r.model.C, 'F')}"),
-        ("ω<sub>n</sub> = 1/√(LC)", f"{r.wn:.4g} rad/s"),
+        ("ωn = 1/√(LC)", f"{r.wn:.4g} rad/s"),
         ("ζ = (R/2)·√(C/L)", f"{r.zeta:.4g}"),
-        ("damping", f"<b style='color:{REGIME_COLORS[r.damping]}'>{r.damping}</b>"),
-        ("poles", "<br>".join(f"{format_pole(p)} rad/s" for p in r.poles)),
+        ("damping", r.damping),
+        ("poles [rad/s]", "; ".join(format_pole(p) for p in r.poles)),
         ("overshoot", f"{m.overshoot:.2f} %"),
         ("peak time", "none" if m.peak_time is None else eng(m.peak_time, "s")),
         ("settling time (2 %)", eng(m.settling_time, "s")),
     ]
-    return html_table(rows)
 
 
-_SCHEMATIC_TEMPLATE = None
+@functools.cache
+def schematic_template() -> str:
+    """The series RLC schematic (schemdraw) as inline SVG; each value is an empty
+    ``<tspan data-value="R">`` for the view to fill in.  The view box is widened
+    so that labels longer than schemdraw's estimate are not cut off."""
+    drawing = schemdraw.Drawing(canvas="svg", show=False)
+    drawing.config(unit=2.5, fontsize=13, lw=1.3)
+    drawing.add(elm.SourceV().up().label("v_in: 1 V step", loc="top"))
+    drawing.add(elm.Resistor().right().label("R = @R@"))
+    drawing.add(elm.Inductor().down().label("L = @L@", loc="bot"))
+    drawing.add(elm.Capacitor().left().label("C = @C@", loc="bot").label("+  v_C  −"))
+    svg = drawing.get_imagedata("svg").decode()
+    x, y, w, h = map(float, re.search(r'viewBox="([^"]+)"', svg).group(1).split())
+    pad = SCHEMATIC_PAD
+    svg = re.sub(r'(height|width)="[^"]+" viewBox="[^"]+"',
+                 f'viewBox="{x - pad} {y - 8} {w + 2 * pad} {h + 16}"', svg, count=1)
+    for name in "RLC":
+        svg = svg.replace(f"@{name}@", f'<tspan data-value="{name}"></tspan>')
+    width = (w + 2 * pad) * 4 / 3          # pt -> px
+    return svg.replace("<svg ", '<svg class="schematic" role="img" '
+                       'aria-label="Series RLC circuit: source, R, L and C in one loop" '
+                       f'style="width:{width:.0f}px;max-width:100%;height:auto" ', 1)
 
 
-def schematic_svg(model: SeriesRLC) -> str:
-    """The series RLC schematic as inline SVG, labelled with the current values."""
-    global _SCHEMATIC_TEMPLATE
-    if _SCHEMATIC_TEMPLATE is None:
-        drawing = schemdraw.Drawing(canvas="svg", show=False)
-        drawing.config(unit=2.5, fontsize=13, lw=1.3)
-        drawing.add(elm.SourceV().up().label("v_in: 1 V step", loc="top"))
-        drawing.add(elm.Resistor().right().label("R = @R@"))
-        drawing.add(elm.Inductor().down().label("L = @L@", loc="bot"))
-        drawing.add(elm.Capacitor().left().label("C = @C@", loc="bot").label("+  v_C  −"))
-        svg = drawing.get_imagedata("svg").decode()
-        _SCHEMATIC_TEMPLATE = svg.replace(
-            "<svg ", '<svg style="width:380px;height:auto;overflow:visible" ', 1)
-    return (_SCHEMATIC_TEMPLATE.replace("@R@", eng(model.R, "Ω"))
-            .replace("@L@", eng(model.L, "H")).replace("@C@", eng(model.C, "F")))
+SCHEMATIC_PAD = 60     # [SVG units] either side, for the labels' real length

@@ -1,0 +1,108 @@
+// Plots and drawings as SVG.  Curves are paths in data coordinates (SI units) under
+// one transform per axes, so what the page shows is the data itself, to the last bit.
+
+const SVG_NS = "http://www.w3.org/2000/svg";
+
+function svg(tag, attrs = {}, parent = null, text = null) {
+  const el = document.createElementNS(SVG_NS, tag);
+  for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);
+  if (text !== null) el.textContent = text;
+  if (parent) parent.appendChild(el);
+  return el;
+}
+
+function html(tag, attrs = {}, parent = null, text = null) {
+  const el = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);
+  if (text !== null) el.textContent = text;
+  if (parent) parent.appendChild(el);
+  return el;
+}
+
+let uniqueId = 0;
+const nextId = (stem) => `${stem}-${Date.now().toString(36)}-${uniqueId++}`;
+
+// about `count` round tick values (1, 2, 5 times 10^k apart) covering [lo, hi]
+function niceTicks(lo, hi, count = 5) {
+  const raw = (hi - lo) / count, power = 10 ** Math.floor(Math.log10(raw));
+  const step = [1, 2, 2.5, 5, 10].map((m) => m * power).find((s) => s >= raw);
+  const ticks = [];
+  for (let v = Math.ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step) {
+    ticks.push(Math.abs(v) < 1e-12 * step ? 0 : v);
+  }
+  return ticks;
+}
+
+// An axes box at (left, top) of size width × height [px] in `parent` (an <svg>)
+class Axes {
+  constructor(parent, { left, top, width, height, xlabel = "", ylabel = "", title = "",
+    labelGap = 44 }) {
+    Object.assign(this, { left, top, width, height });
+    this.root = svg("g", { class: "axes" }, parent);
+    svg("rect", { x: left, y: top, width, height, fill: "white", stroke: "#444" }, this.root);
+    this.grid = svg("g", { stroke: "#ddd", "stroke-width": 1 }, this.root);
+    this.ticks = svg("g", { "font-size": 11, fill: "#222" }, this.root);
+    const clip = nextId("clip");
+    const clipPath = svg("clipPath", { id: clip }, svg("defs", {}, this.root));
+    svg("rect", { x: left, y: top, width, height }, clipPath);
+    this.clipped = svg("g", { "clip-path": `url(#${clip})` }, this.root);
+    this.data = svg("g", { class: "data" }, this.clipped);       // data coordinates
+    this.overlay = svg("g", {}, this.clipped);                     // pixel coordinates
+    this.xlabel = svg("text", { x: left + width / 2, y: top + height + 32, "text-anchor": "middle",
+      "font-size": 12 }, this.root, xlabel);
+    this.ylabel = svg("text", { transform: `translate(${left - labelGap},${top + height / 2}) rotate(-90)`,
+      "text-anchor": "middle", "font-size": 12 }, this.root, ylabel);
+    if (title) svg("text", { x: left, y: top - 6, "font-size": 12 }, this.root, title);
+  }
+
+  // limits in data units; tick labels are value / xscale (a display unit) via `format`
+  setLimits([x0, x1], [y0, y1], { xscale = 1, yscale = 1, format = (v) => formatG(v, 4),
+    xticks = null, yticks = null } = {}) {
+    this.xlim = [x0, x1];
+    this.ylim = [y0, y1];
+    const sx = this.width / (x1 - x0), sy = -this.height / (y1 - y0);
+    this.data.setAttribute("transform",
+      `matrix(${sx} 0 0 ${sy} ${this.left - sx * x0} ${this.top + this.height - sy * y0})`);
+    this.grid.replaceChildren();
+    this.ticks.replaceChildren();
+    for (const v of xticks ?? niceTicks(x0 / xscale, x1 / xscale).map((t) => t * xscale)) {
+      const [px] = this.toPx(v, y0);
+      svg("line", { x1: px, x2: px, y1: this.top, y2: this.top + this.height }, this.grid);
+      svg("text", { x: px, y: this.top + this.height + 14, "text-anchor": "middle" },
+        this.ticks, format(v / xscale));
+    }
+    for (const v of yticks ?? niceTicks(y0 / yscale, y1 / yscale, 4).map((t) => t * yscale)) {
+      const [, py] = this.toPx(x0, v);
+      svg("line", { x1: this.left, x2: this.left + this.width, y1: py, y2: py }, this.grid);
+      svg("text", { x: this.left - 5, y: py + 4, "text-anchor": "end" }, this.ticks,
+        format(v / yscale));
+    }
+  }
+
+  toPx(x, y) {
+    const [x0, x1] = this.xlim, [y0, y1] = this.ylim;
+    return [this.left + (x - x0) / (x1 - x0) * this.width,
+      this.top + this.height - (y - y0) / (y1 - y0) * this.height];
+  }
+
+  // a path drawn in data coordinates; set its points with setCurve
+  curve(attrs = {}) {
+    return svg("path", { fill: "none", "stroke-width": 2, "vector-effect": "non-scaling-stroke",
+      "stroke-linejoin": "round", ...attrs }, this.data);
+  }
+}
+
+// the points (xs[i], ys[i]) as a path, numbers written in full (shortest exact form)
+function setCurve(path, xs, ys) {
+  let d = "";
+  for (let i = 0; i < xs.length; i++) d += `${i ? "L" : "M"}${xs[i]} ${ys[i]}`;
+  path.setAttribute("d", d);
+}
+
+// the numbers of a path written by setCurve, as [xs, ys] (for tests and benchmarks)
+function readCurve(path) {
+  const d = path.getAttribute("d") || "";
+  const xs = [], ys = [];
+  for (const m of d.matchAll(/[ML]([^ ML]+) ([^ML]+)/g)) { xs.push(Number(m[1])); ys.push(Number(m[2])); }
+  return [xs, ys];
+}
