@@ -250,7 +250,7 @@ function stepMetrics(sys, u, out, poles, band) {
   if (slowest === 0) return { final, peakTime, peak, overshoot, settling: Infinity };
   let kOut = points - 1;                   // the last sample outside the band
   while (kOut >= 0 && Math.abs(response[kOut] - final) <= limit) kOut--;
-  let last = kOut * h;
+  let last = kOut * h, lastIndex = kOut;      // the last time outside, in sample interval
   // the extrema after it may still leave the band between two samples inside it:
   // at 16 samples per period a sample is within cos(π/16) of its extremum; the
   // extrema decay, so the first one found inside the band ends the search
@@ -260,8 +260,8 @@ function stepMetrics(sys, u, out, poles, band) {
     if (sampled < limit * Math.cos(Math.PI / 16)) break;
     const t = extremum(k);
     if (beyond(t) <= 0) break;
-    last = Math.max(last, t);
+    if (t > last) { last = t; lastIndex = k; }
   }
-  const settling = last < 0 ? 0 : bisect(beyond, last, (Math.floor(last / h) + 1) * h);
+  const settling = kOut < 0 ? 0 : bisect(beyond, last, (lastIndex + 1) * h);
   return { final, peakTime, peak, overshoot, settling };
 }

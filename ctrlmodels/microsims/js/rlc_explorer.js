@@ -181,7 +181,8 @@ function render({ model, el }) {
     critical.title = `R = 2√(L/C) = ${eng(criticalR, "Ω")}`
       + (critical.disabled ? ", beyond the R slider's range: change L or C" : "");
     shown = { span };
-    root.dataset.span = span;
+    root.dataset.span = span;                 // exact values, for tests and benchmarks
+    for (const n of names) root.dataset[n] = p[n];
   }
 
   const set = (values) => {
