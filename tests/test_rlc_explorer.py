@@ -1,29 +1,34 @@
-"""The RLC Circuit Response Explorer, driven from Python.
+"""The RLC Circuit Response Explorer from Python: its reference response and the widget.
 
-Expected numbers come from the chapter's closed forms written out here and
-from a numerical integration of the circuit's differential equation.
+Expected numbers come from the chapter's closed forms written out here and from a
+numerical integration of the circuit's differential equation.  What the browser draws
+is checked against the same reference in tests/browser (microsims/rlc.py) and
+tests/test_browser_physics.py.
 """
 
+import base64
+import html
 import io
 import itertools
+import json
 import math
+import re
 
 import numpy as np
 import pytest
 from PIL import Image
 from scipy.integrate import solve_ivp
 
+from ctrlmodels import SeriesRLC
 from ctrlmodels.microsims import RLCExplorer, rlc_step_response
-from ctrlmodels.microsims._view import REGIME_COLORS, fast_png, nice_ceiling
-from ctrlmodels.microsims.rlc_explorer import RANGES
+from ctrlmodels.microsims._view import nice_ceiling
+from ctrlmodels.microsims.rlc_explorer import RANGES, readout_rows, schematic_template
 
 CORNERS = list(itertools.product(RANGES["R"], RANGES["L"], RANGES["C"]))
 
 
 def closed_form(R, L, C):
-    wn = 1 / math.sqrt(L * C)
-    zeta = R / 2 * math.sqrt(C / L)
-    return wn, zeta
+    return 1 / math.sqrt(L * C), R / 2 * math.sqrt(C / L)
 
 
 def integrate_rlc(R, L, C, timepts):
@@ -36,176 +41,125 @@ def integrate_rlc(R, L, C, timepts):
     return sol.y[0]
 
 
-@pytest.fixture(scope="module")
-def explorer():
-    return RLCExplorer()
-
-
 @pytest.mark.parametrize("R, L, C", CORNERS)
-def test_readouts_at_slider_corners(explorer, R, L, C):
-    explorer.update(R=R, L=L, C=C)
+def test_response_and_readouts_at_the_slider_corners(R, L, C):
+    r = rlc_step_response(SeriesRLC(R=R, L=L, C=C))
     wn, zeta = closed_form(R, L, C)
-    readouts = explorer.readouts
-    assert readouts["wn"] == pytest.approx(wn, rel=1e-9)
-    assert readouts["zeta"] == pytest.approx(zeta, rel=1e-9)
-    assert readouts["damping"] == ("underdamped" if R < 2 * math.sqrt(L / C) else "overdamped")
+    assert r.wn == pytest.approx(wn, rel=1e-9)
+    assert r.zeta == pytest.approx(zeta, rel=1e-9)
+    assert r.damping == ("underdamped" if R < 2 * math.sqrt(L / C) else "overdamped")
     expected_poles = np.sort_complex(np.roots([1, 2 * zeta * wn, wn**2]))
-    assert np.allclose(np.sort_complex(readouts["poles"]), expected_poles, rtol=1e-6)
+    assert np.allclose(np.sort_complex(r.poles), expected_poles, rtol=1e-6)
+    assert np.allclose(r.v_C, integrate_rlc(R, L, C, r.timepts), atol=2e-5)
 
 
-@pytest.mark.parametrize("R, L, C", CORNERS)
-def test_plotted_response_matches_integrated_circuit(explorer, R, L, C):
-    explorer.update(R=R, L=L, C=C)
-    t_shown, v_shown = explorer.lines["response"].get_data()
-    span = explorer.readouts["span"]
-    timepts = np.asarray(t_shown) * span / t_shown[-1]       # undo the display unit
-    expected = integrate_rlc(R, L, C, timepts)
-    assert np.allclose(v_shown, expected, atol=2e-5)
-
-
-def test_plot_shows_enough_of_the_response(explorer):
-    # the window covers at least 4 envelope time constants or 10 periods, whichever is less
+def test_the_span_shows_enough_of_the_response():
+    # at least 4 envelope time constants or 10 periods, whichever is less
     for R, L, C in CORNERS:
-        explorer.update(R=R, L=L, C=C)
+        r = rlc_step_response(SeriesRLC(R=R, L=L, C=C))
         wn, zeta = closed_form(R, L, C)
-        span = explorer.readouts["span"]
         if zeta < 1:
             wd = wn * math.sqrt(1 - zeta**2)
-            assert span >= min(4 / (zeta * wn), 10 * 2 * math.pi / wd) * 0.999
+            assert r.span >= min(4 / (zeta * wn), 10 * 2 * math.pi / wd) * 0.999
         else:
-            slow = wn * (zeta - math.sqrt(zeta**2 - 1))
-            assert span >= 4 / slow
+            assert r.span >= 4 / (wn * (zeta - math.sqrt(zeta**2 - 1)))
+        assert r.span == nice_ceiling(r.span)
 
 
-def test_critical_resistance_is_critically_damped(explorer):
-    L, C = 0.1, 10e-6
-    explorer.update(R=2 * math.sqrt(L / C), L=L, C=C)
-    assert explorer.readouts["damping"] == "critically damped"
-    assert explorer.lines["response"].get_color() == REGIME_COLORS["critically damped"]
-    assert len(explorer.lines["peak"].get_xdata()) == 0
-
-
-def test_smallest_resistance_marks_peak_and_overshoot(explorer):
+def test_smallest_resistance_peak_and_overshoot():
     R, L, C = 1.0, 0.1, 10e-6
-    explorer.update(R=R, L=L, C=C)
+    r = rlc_step_response(SeriesRLC(R=R, L=L, C=C))
     wn, zeta = closed_form(R, L, C)
     wd = wn * math.sqrt(1 - zeta**2)
-    readouts = explorer.readouts
-    assert readouts["damping"] == "underdamped"
-    assert readouts["peak_time"] == pytest.approx(math.pi / wd, rel=1e-9)
-    assert readouts["overshoot"] == pytest.approx(
+    assert r.metrics.peak_time == pytest.approx(math.pi / wd, rel=1e-9)
+    assert r.metrics.overshoot == pytest.approx(
         100 * math.exp(-zeta * math.pi / math.sqrt(1 - zeta**2)), rel=1e-9)
-    x, y = explorer.lines["peak"].get_data()
-    scale = readouts["span"] / explorer.lines["response"].get_xdata()[-1]
-    assert x[0] * scale == pytest.approx(math.pi / wd, rel=1e-9)
-    assert y[0] == pytest.approx(1 + readouts["overshoot"] / 100, rel=1e-9)
-    assert explorer.lines["response"].get_color() == REGIME_COLORS["underdamped"]
 
 
-def test_settling_marker_is_last_exit_from_the_band(explorer):
+def test_settling_time_is_the_last_exit_from_the_band():
     R, L, C = 60.0, 0.1, 10e-6
-    explorer.update(R=R, L=L, C=C)
-    ts = explorer.readouts["settling_time"]
-    timepts = np.linspace(0, explorer.readouts["span"], 200001)
+    r = rlc_step_response(SeriesRLC(R=R, L=L, C=C))
+    timepts = np.linspace(0, r.span, 200001)
     v = integrate_rlc(R, L, C, timepts)
-    outside = np.abs(v - 1) > 0.02
-    last_exit = timepts[np.nonzero(outside)[0][-1]]
-    assert ts == pytest.approx(last_exit, abs=2 * timepts[1])
-    x = explorer.lines["settling"].get_xdata()
-    scale = explorer.readouts["span"] / explorer.lines["response"].get_xdata()[-1]
-    assert x[0] * scale == pytest.approx(ts, rel=1e-12)
+    last_exit = timepts[np.nonzero(np.abs(v - 1) > 0.02)[0][-1]]
+    assert r.metrics.settling_time == pytest.approx(last_exit, abs=2 * timepts[1])
 
 
-def test_overdamped_is_blue_without_peak(explorer):
-    explorer.update(R=1000, L=0.001, C=100e-6)
-    assert explorer.readouts["damping"] == "overdamped"
-    assert explorer.lines["response"].get_color() == REGIME_COLORS["overdamped"]
-    assert len(explorer.lines["peak"].get_xdata()) == 0
-
-
-def test_pole_markers_are_poles_over_wn(explorer):
-    R, L, C = 100.0, 0.1, 10e-6
-    explorer.update(R=R, L=L, C=C)
-    wn, zeta = closed_form(R, L, C)
-    x, y = explorer.lines["poles"].get_data()
-    assert sorted(x) == pytest.approx([-zeta, -zeta], rel=1e-9)
-    assert sorted(y) == pytest.approx([-math.sqrt(1 - zeta**2), math.sqrt(1 - zeta**2)], rel=1e-9)
-
-
-def test_sliders_drive_the_readouts(explorer):
-    explorer.reset()
-    explorer.sliders["C"].value = 1.0          # µF
-    wn, zeta = closed_form(100.0, 0.1, 1e-6)
-    assert explorer.readouts["C"] == pytest.approx(1e-6)
-    assert explorer.readouts["wn"] == pytest.approx(wn, rel=1e-9)
-    assert f"{wn:.4g} rad/s" in explorer.readout_html.value
-    assert "1 µF" in explorer.schematic_html.value
-
-
-def test_reset_button_restores_defaults(explorer):
-    explorer.update(R=7.0, L=0.5, C=50e-6)
-    explorer.reset_button.click()
-    assert (explorer.readouts["R"], explorer.readouts["L"], explorer.readouts["C"]) == \
-        pytest.approx((100.0, 0.1, 10e-6))
-
-
-def test_updates_in_place_without_new_figure(explorer):
-    fig, line, n_lines = explorer.fig, explorer.lines["response"], len(explorer.ax.lines)
-    explorer.update(R=300.0)
-    explorer.update(R=3.0)
-    assert explorer.fig is fig
-    assert explorer.lines["response"] is line
-    assert len(explorer.ax.lines) == n_lines
-
-
-def test_a_move_on_the_same_axes_sends_only_the_curves():
+def test_readouts_follow_the_parameters():
     explorer = RLCExplorer()
-    background = explorer.blitter.background.value
-    explorer.update(R=120.0)                    # same time axis as the default
-    assert explorer.readouts["span"] == RLCExplorer().readouts["span"]
-    assert explorer.blitter.background.value == background
-    explorer.update(L=1.0)                      # slower: the time axis grows, axes redrawn
-    assert explorer.blitter.background.value != background
+    explorer.update(C=1e-6)
+    wn, zeta = closed_form(100.0, 0.1, 1e-6)
+    assert explorer.readouts["wn"] == pytest.approx(wn, rel=1e-9)
+    assert explorer.readouts["zeta"] == pytest.approx(zeta, rel=1e-9)
+    rows = dict(explorer.readout_rows())
+    assert rows["ωn = 1/√(LC)"] == f"{wn:.4g} rad/s"
+    assert rows["R, L, C"] == "100 Ω, 100 mH, 1 µF"
+    explorer.reset()
+    assert (explorer.R, explorer.L, explorer.C) == (100.0, 0.1, 10e-6)
 
 
-def test_pole_toggle_hides_the_s_plane(explorer):
-    explorer.pole_toggle.value = False
-    assert not explorer.pole_ax.get_visible()
-    explorer.pole_toggle.value = True
-    assert explorer.pole_ax.get_visible()
+def test_hand_worked_default_panel():
+    # R = 100 Ω, L = 0.1 H, C = 10 µF: wn = 1/sqrt(1e-6) = 1000 rad/s, zeta = 50·sqrt(1e-4) = 0.5,
+    # poles -500 ± j866.0, overshoot exp(-0.5π/sqrt(0.75)) = 16.30 %, peak at π/866.0 = 3.628 ms
+    assert readout_rows(rlc_step_response(SeriesRLC(R=100, L=0.1, C=10e-6))) == [
+        ("R, L, C", "100 Ω, 100 mH, 10 µF"), ("ωn = 1/√(LC)", "1000 rad/s"),
+        ("ζ = (R/2)·√(C/L)", "0.5"), ("damping", "underdamped"),
+        ("poles [rad/s]", "-500 − j866; -500 + j866"), ("overshoot", "16.30 %"),
+        ("peak time", "3.63 ms"), ("settling time (2 %)", "8.08 ms")]
 
 
 @pytest.mark.parametrize("values, match", [
-    ({"R": 0.5}, "R must be between 1 and 1000"),
-    ({"L": 2.0}, "L must be between 0.001 and 1"),
-    ({"C": 1e-3}, "C must be between 1e-07 and 0.0001"),
+    ({"R": 0.5}, "R must be between 1 and 1000 Ω on this microsim, got 0.5"),
+    ({"L": 2.0}, "L must be between 0.001 and 1 H"),
+    ({"C": 1e-3}, "C must be between 1e-07 and 0.0001 F"),
+    ({"R": float("nan")}, "R must be between"),
 ])
-def test_out_of_range_values_are_refused(explorer, values, match):
+def test_out_of_range_values_are_refused_and_nothing_is_set(values, match):
+    explorer = RLCExplorer()
+    with pytest.raises(ValueError, match=re.escape(match)):
+        explorer.update(**{"R": 7.0, "L": 0.5, **values})
+    assert (explorer.R, explorer.L) == (100.0, 0.1)       # all checked before any is set
     with pytest.raises(ValueError, match=match):
-        explorer.update(**values)
+        RLCExplorer(**values)
 
 
-def test_unknown_control_is_refused(explorer):
-    with pytest.raises(TypeError, match="takes R, L, C"):
-        explorer.update(k=3)
+def test_unknown_parameter_is_refused():
+    with pytest.raises(TypeError, match="update\\(\\) takes R, L, C; got 'k'"):
+        RLCExplorer().update(k=3)
+    with pytest.raises(TypeError, match="takes R, L, C; got k"):
+        RLCExplorer(k=3)
 
 
-def test_display_bundle_has_live_and_static_views(explorer):
-    bundle = explorer._repr_mimebundle_()
-    assert "application/vnd.jupyter.widget-view+json" in bundle
-    assert "<svg" in bundle["text/html"] and "data:image/png;base64," in bundle["text/html"]
-    assert bundle["text/plain"].startswith("RLC Circuit Response Explorer")
+def test_display_bundle_has_the_live_widget_and_a_picture_with_alt_text():
+    explorer = RLCExplorer(R=50.0)
+    data, _ = explorer._repr_mimebundle_()
+    assert "application/vnd.jupyter.widget-view+json" in data
+    assert data["text/plain"].startswith("RLC Circuit Response Explorer: R = 50 Ω")
+    img = re.fullmatch(r'<img class="microsim-static" alt="([^"]+)" data-microsim="([^"]+)" '
+                       r'style="max-width:100%" src="data:image/png;base64,([^"]+)"/>',
+                       data["text/html"])
+    assert img, data["text/html"][:300]
+    alt, description, png = img.groups()
+    assert "R = 50 Ω" in html.unescape(alt) and "underdamped" in html.unescape(alt)
+    assert json.loads(html.unescape(description)) == {
+        "class": "ctrlmodels.microsims.rlc_explorer.RLCExplorer",
+        "values": {"R": 50.0, "L": 0.1, "C": 1e-05}}
+    assert Image.open(io.BytesIO(base64.b64decode(png))).size[0] > 500
 
 
-def test_response_function_needs_no_widgets():
-    from ctrlmodels import SeriesRLC
-    response = rlc_step_response(SeriesRLC(R=100, L=0.1, C=10e-6))
-    assert response.v_C[0] == 0
-    assert response.span == nice_ceiling(response.span)
+def test_the_view_gets_the_physics_from_the_laws_not_a_copy():
+    module = RLCExplorer()._esm
+    assert "ss: ({R, L, C}) => ({A: [[0, 1/C], [-1/L, -R/L]]" in module    # SeriesRLC's laws
+    assert "criticalR: ({R, L, C}) => (2*Math.sqrt(L)/Math.sqrt(C))" in module
+    script = module[module.index("// ---- rlc_explorer.js"):]
+    assert "Math.sqrt" not in script and "/ (2" not in script     # no formula typed in the view
 
 
-def test_fast_png_decodes_to_the_same_pixels():
-    rng = np.random.default_rng(0)
-    rgba = rng.integers(0, 256, size=(37, 53, 4), dtype=np.uint8)
-    decoded = np.asarray(Image.open(io.BytesIO(fast_png(rgba))).convert("RGBA"))
-    assert np.array_equal(decoded, rgba)
+def test_schematic_has_room_for_its_labels_and_slots_for_the_values():
+    svg = schematic_template()
+    for name in "RLC":
+        assert f'<tspan data-value="{name}"></tspan>' in svg
+    x, _, w, _ = map(float, re.search(r'viewBox="([^"]+)"', svg).group(1).split())
+    # the source's label ends at x = -21.6 (anchor end): 14 characters of 13 px need ~85 units
+    assert x <= -21.6 - 85
+    assert x + w >= 98.1 + 80           # "L = 100 mH" starts at x = 98.1

@@ -51,20 +51,22 @@ def module(view_class) -> str:
     """The view's ES module: generated physics, the library, the view's script."""
     parts = [f"// the physics, printed by sympy from the models' laws\n{view_class.physics()}"]
     parts += [f"// ---- {name}\n{(JS / name).read_text()}" for name in
-              (*LIBRARY, view_class.SCRIPT)]
+              (*LIBRARY, *view_class.LIBRARY_EXTRA, view_class.SCRIPT)]
     return "\n".join(parts)
 
 
 class Microsim(anywidget.AnyWidget):
     """Base of the microsims: parameters are :class:`Parameter` traits.
 
-    A subclass names its ``SCRIPT`` in ``js/`` and defines ``physics()`` (the
+    A subclass names its ``SCRIPT`` in ``js/`` (and in ``LIBRARY_EXTRA`` any other
+    files of ``js/`` it uses, loaded after the shared library) and defines ``physics()`` (the
     generated JavaScript its script reads), ``settings()`` (constants for the
     script: tolerances, colours, slider steps, ...), ``readouts`` and
     ``static_figure()`` (a matplotlib figure of the state shown).
     """
 
     SCRIPT: ClassVar[str]
+    LIBRARY_EXTRA: ClassVar[tuple[str, ...]] = ()   # more files of js/ its script needs
     settings_ = traitlets.Dict().tag(sync=True)     # what settings() returns
 
     def __init__(self, **values):
@@ -76,9 +78,9 @@ class Microsim(anywidget.AnyWidget):
 
     @classmethod
     def parameters(cls) -> dict[str, Parameter]:
-        """Name -> trait of each parameter, in the order the controls show them."""
-        return {name: trait for name, trait in cls.class_traits().items()
-                if isinstance(trait, Parameter)}
+        """Name -> trait of each parameter, in the order the class defines them."""
+        return {name: trait for klass in reversed(cls.__mro__)
+                for name, trait in vars(klass).items() if isinstance(trait, Parameter)}
 
     @classmethod
     def physics(cls) -> str:
