@@ -1,15 +1,29 @@
 // Numbers as the Python views print them (tests compare the two at many values).
 
-// Python's format(x, f".{digits}g")
+// Python's format(x, f".{digits}g"), rounding half to even as Python does (on the exact
+// binary value: toExponential(99) shows it to 100 digits)
 function formatG(x, digits) {
   if (!Number.isFinite(x)) return Number.isNaN(x) ? "nan" : (x > 0 ? "inf" : "-inf");
   if (x === 0) return Object.is(x, -0) ? "-0" : "0";
-  const [mantissa, exp] = x.toExponential(digits - 1).split("e");
-  const exponent = Number(exp);
+  const [full, exp] = Math.abs(x).toExponential(99).split("e");
+  const all = full.replace(".", "");
+  let kept = all.slice(0, digits), exponent = Number(exp);
+  const next = all[digits], rest = /[1-9]/.test(all.slice(digits + 1));
+  const up = next > "5" || (next === "5" && (rest || Number(kept.at(-1)) % 2 === 1));
+  if (up) {
+    const carried = String(BigInt(kept) + 1n);
+    if (carried.length > digits) exponent += 1;
+    kept = carried.slice(0, digits);
+  }
+  const sign = x < 0 ? "-" : "";
   const strip = (s) => (s.includes(".") ? s.replace(/0+$/, "").replace(/\.$/, "") : s);
-  if (exponent >= -4 && exponent < digits) return strip(x.toFixed(digits - 1 - exponent));
-  const sign = exponent < 0 ? "-" : "+";
-  return `${strip(mantissa)}e${sign}${String(Math.abs(exponent)).padStart(2, "0")}`;
+  if (exponent >= -4 && exponent < digits) {
+    const padded = exponent < 0 ? "0".repeat(-exponent) + kept : kept;
+    const point = exponent < 0 ? 1 : exponent + 1;
+    return sign + strip(`${padded.slice(0, point)}.${padded.slice(point)}`);
+  }
+  const mantissa = strip(`${kept[0]}.${kept.slice(1)}`);
+  return `${sign}${mantissa}e${exponent < 0 ? "-" : "+"}${String(Math.abs(exponent)).padStart(2, "0")}`;
 }
 
 // _view.eng: 1e-5, "F" -> "10 µF", three significant figures with an SI prefix

@@ -217,7 +217,10 @@ function stepMetrics(sys, u, out, poles, band) {
   const final = dcGain(sys)[out].reduce((s, g, j) => s + g * u[j], 0);
   const slowest = Math.min(...poles.map(([re]) => Math.abs(re)));
   const wd = Math.max(...poles.map(([, im]) => Math.abs(im)));
-  const horizon = slowest > 0 ? Math.log(1e3 / band) / slowest : 20 * Math.PI / wd;
+  // long enough to settle and to show the first extrema (a period can be longer)
+  const oscillation = wd > 0 ? 4 * Math.PI / wd : 0;
+  const horizon = slowest > 0 ? Math.max(Math.log(1e3 / band) / slowest, oscillation)
+    : 5 * oscillation;
   const h = Math.min(horizon / 4000, wd > 0 ? Math.PI / (8 * wd) : Infinity);
   const points = Math.ceil(horizon / h) + 1;
   const Bu = matvec(sys.B, u);
