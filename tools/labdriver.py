@@ -5,22 +5,17 @@
 folder holding copies of ``notebooks`` (JupyterLab's autosave would otherwise
 write widget state back into the stored notebooks), and stops every process it
 started when the ``with`` block ends.  ``open_and_run(page, lab, name)`` opens
-one of them, waits for its kernel and runs every cell.  The rest are small
-helpers for ipywidgets sliders and for a microsim's plot: an ipywidgets ``GridBox``
-(class ``microsim-plot``) stacking, in one grid cell, an ``Image`` widget (an ``<img>``,
-the PNG background, replaced only when the axes rescale) and an ``HTML`` widget whose
-value, a ``<div class="microsim-layers">`` of inline ``<svg>`` elements (the curves and, when
-animated, the cursors), the kernel replaces on every change.
+one of them, waits for its kernel and runs every cell, until its microsims are
+drawn: each is one anywidget whose view (``<div class="microsim">``) the browser
+draws, with its own controls (see ``tests/browser/microsims``).
 """
 
 from __future__ import annotations
 
 import contextlib
 import dataclasses
-import hashlib
 import json
 import os
-import re
 import secrets
 import shutil
 import signal
@@ -39,16 +34,10 @@ NOTEBOOKS = ROOT / "notebooks"
 PAGE_CONFIG = {"disabledExtensions": {"@jupyterlab/apputils-extension:announcements": True}}
 USER_SETTINGS = {"@jupyterlab/docmanager-extension/plugin.jupyterlab-settings": {"autosave": False}}
 
-PLOT = ".microsim-plot"          # a microsim's plot: background <img> + HTML of inline SVGs
-LAYERS = ".microsim-layers"      # the HTML widget's content: the plot's SVG layers
+MICROSIM = ".microsim"           # a microsim's view, drawn by the browser
 
-# true when the plot element ``p`` shows its picture: the background <img> loaded and
-# the SVG layers in place
-PLOT_LOADED = """p => {
-  const img = p.querySelector('img');
-  return !!img && !!img.src && img.complete && img.naturalWidth > 0
-         && !!p.querySelector('.microsim-layers svg');
-}"""
+# true when the microsim element ``m`` has drawn its plot (an SVG path with points)
+DRAWN = "m => !!m.querySelector('svg.plot path[d^=\"M\"]')"
 
 
 @dataclasses.dataclass
@@ -199,17 +188,16 @@ def run_command(page, command: str, args: dict | None = None,
 def open_and_run(page, lab: Lab, notebook: str, figures: int = 1,
                  timeout: float = 120_000) -> None:
     """Open ``notebook`` in JupyterLab's single-document mode, wait for its kernel,
-    run every cell (``notebook:run-all-cells``) and wait for ``figures`` microsim plots,
-    each with its background loaded and its SVG layers in place, and the kernel's idle."""
+    run every cell (``notebook:run-all-cells``) and wait for ``figures`` microsims
+    drawn, and the kernel's idle."""
     page.goto(f"{lab.base}/doc/tree/{notebook}?token={lab.token}")
     wait_until(page, f"the notebook {notebook} to open (.jp-Notebook)",
                "() => !!document.querySelector('.jp-Notebook')", timeout=timeout)
     wait_idle(page, timeout)        # before that, Run All would ask for a kernel
     run_command(page, "notebook:run-all-cells", timeout=timeout)
-    wait_until(page, f"{figures} microsim plot(s) drawn ({PLOT} with its background and "
-               "SVG layers)",
-               f"([sel, n]) => [...document.querySelectorAll(sel)].filter({PLOT_LOADED})"
-               ".length >= n", arg=[PLOT, figures], timeout=timeout)
+    wait_until(page, f"{figures} microsim(s) drawn ({MICROSIM} with its plot)",
+               f"([sel, n]) => [...document.querySelectorAll(sel)].filter({DRAWN})"
+               ".length >= n", arg=[MICROSIM, figures], timeout=timeout)
     wait_idle(page, timeout)
 
 
@@ -258,105 +246,7 @@ class PageErrors:
         return kept
 
 
-# ---------------------------------------------------------------------- widgets
+# ---------------------------------------------------------------------- microsims
 def microsim(page, index: int = 0):
-    """The output holding the ``index``-th microsim (its ``.microsim-plot``) on the page."""
-    return page.locator(f".jp-OutputArea-output:has({PLOT})").nth(index)
-
-
-def slider(scope, label: str):
-    """The slider described as ``label``: look it up again before each use, since the
-    widget DOM may be re-rendered."""
-    page = getattr(scope, "page", scope)           # a Locator, or the Page itself
-    return scope.locator(".widget-slider").filter(
-        has=page.locator(".widget-label", has_text=re.compile(f"^{re.escape(label)}$")))
-
-
-def slider_value(scope, label: str) -> float:
-    """The slider's position as noUiSlider reports it (``aria-valuetext``): the value,
-    or its logarithm for a log slider."""
-    return float(slider(scope, label).locator(".noUi-handle").get_attribute("aria-valuetext"))
-
-
-def press_slider(scope, label: str, key: str = "ArrowRight", times: int = 1) -> None:
-    """Focus the slider's handle and press ``key`` ``times`` times (one step each)."""
-    handle = slider(scope, label).locator(".noUi-handle")
-    handle.focus()
-    for _ in range(times):
-        handle.press(key)
-
-
-def readout(scope, label: str):
-    """The value cell of the readout-table row whose label starts with ``label``."""
-    first = scope.page.locator("td:first-child", has_text=re.compile(f"^{re.escape(label)}"))
-    return scope.locator("tr").filter(has=first).locator("td:last-child")
-
-
-def button(scope, text: str):
-    """The button that reads ``text`` (its icon aside)."""
-    return scope.locator("button").filter(has_text=re.compile(f"^{re.escape(text)}$"))
-
-
-def play_button(scope, icon: str):
-    """A button of the Play widget, by its icon: 'play' (or 'pause'), 'stop', 'retweet'."""
-    return scope.locator(f".widget-play button:has(.fa-{icon})")
-
-
-# Resolves once the plot element ``p`` shows its picture (``PLOT_LOADED``) and nothing
-# in it has changed (a node added or removed: the HTML widget's layers replaced; an
-# ``src``: a new background) for ``quiet`` ms, or after ``limit`` ms (a playing
-# animation replaces the layers every 40 ms); true when it settled.
-PLOT_SETTLED = f"""(p, [quiet, limit]) => new Promise(done => {{
-  const loaded = {PLOT_LOADED};
-  const start = performance.now();
-  let last = start;
-  const observer = new MutationObserver(() => {{ last = performance.now(); }});
-  observer.observe(p, {{subtree: true, childList: true, attributes: true,
-                       attributeFilter: ['src']}});
-  const check = () => {{
-    const now = performance.now();
-    const settled = loaded(p) && now - last >= quiet;
-    if (settled || now - start > limit) {{ observer.disconnect(); done(settled); }}
-    else requestAnimationFrame(check);
-  }};
-  requestAnimationFrame(check);
-}})"""
-
-
-def settle_plot(scope, quiet: float = 150, limit: float = 2_000) -> bool:
-    """Wait until the plot shows its picture and is unchanged for ``quiet`` ms (at most
-    ``limit`` ms); true when it settled."""
-    return scope.locator(PLOT).first.evaluate(PLOT_SETTLED, [quiet, limit])
-
-
-def plot_digest(scope) -> str:
-    """A hash of what the student sees of the plot: the pixels of a screenshot of the
-    ``.microsim-plot`` element (the background and the SVG layers over it, as the
-    browser composites them)."""
-    png = scope.locator(PLOT).first.screenshot(animations="disabled", caret="hide")
-    return hashlib.sha1(png).hexdigest()
-
-
-# Resolves true once something in the plot element ``p`` changes (a node added or
-# removed, an attribute set) within ``limit`` ms, false if nothing does.
-PLOT_MUTATED = """(p, limit) => new Promise(done => {
-  const observer = new MutationObserver(() => { observer.disconnect(); done(true); });
-  observer.observe(p, {subtree: true, childList: true, attributes: true});
-  setTimeout(() => { observer.disconnect(); done(false); }, limit);
-})"""
-
-
-def wait_plot_change(scope, before: str, timeout: float = 10.0) -> str:
-    """Wait until the plot's pixels differ from the digest ``before`` (at most ``timeout``
-    seconds), then until the plot settles; the digest after that.  Between looks at the
-    pixels it waits for the plot's DOM to change, so a slow kernel costs no screenshots."""
-    deadline = time.monotonic() + timeout
-    while True:
-        settle_plot(scope)
-        after = plot_digest(scope)
-        if after != before:
-            return after
-        left = deadline - time.monotonic()
-        if left <= 0:
-            raise AssertionError(f"the plot did not change within {timeout} s")
-        scope.locator(PLOT).first.evaluate(PLOT_MUTATED, 1000 * left)
+    """The ``index``-th microsim's view on the page."""
+    return page.locator(MICROSIM).nth(index)

@@ -6,6 +6,7 @@ served on 127.0.0.1 by a server thread that stops with the module.
 """
 
 import functools
+import importlib
 import http.server
 import json
 import re
@@ -25,9 +26,11 @@ import build_book  # noqa: E402
 TOC = yaml.safe_load((ROOT / "book" / "_toc.yml").read_text())
 PAGES = [TOC["root"]] + [c["file"] for part in TOC["parts"] for c in part["chapters"]]
 NOTEBOOK_PAGES = [p for p in PAGES if p.startswith("notebooks/")]
-ANIMATED = ["notebooks/04-mass-spring-damper", "notebooks/08-dc-motors",
-            "notebooks/11-analogous-systems"]
-MICROSIM_PAGES = ["notebooks/02-series-rlc", *ANIMATED]
+# each page with a microsim, and the module of tests/browser/microsims that checks it
+MICROSIMS = {"notebooks/02-series-rlc": "rlc", "notebooks/04-mass-spring-damper": "msd",
+             "notebooks/08-dc-motors": "dc_motor", "notebooks/11-analogous-systems": "analog"}
+WIDGET_MANAGER = "_static/widgets/"      # loaded once per site: RequireJS, embed-amd, anywidget
+PAGE_BUDGET = 1.5e6                      # [bytes] a live microsim may add to its page
 
 
 @pytest.fixture(scope="module")
@@ -103,11 +106,18 @@ def test_book_builds_without_warnings_and_has_every_page(built_book):
     assert (html / "_static" / "mathjax" / "tex-chtml.js").is_file()
 
 
-def test_pages_carry_no_widget_state_and_load_nothing_from_elsewhere(built_book):
+def test_only_microsim_pages_carry_widget_state_and_nothing_loads_from_elsewhere(built_book):
     html, _ = built_book
     for page in PAGES:
         text = (html / f"{page}.html").read_text()
-        assert "application/vnd.jupyter.widget-state+json" not in text, page
+        states = re.findall(r'<script type="application/vnd.jupyter.widget-state\+json">(.*?)'
+                            r"</script>", text, re.S)
+        if page in MICROSIMS:
+            [state] = states
+            models = json.loads(state)["state"].values()
+            assert {m["model_name"] for m in models} == {"AnyModel", "LayoutModel"}, page
+        else:
+            assert states == [], page
         assets = re.findall(r"<script[^>]*\ssrc=\"([^\"]+)\"|<link[^>]*\shref=\"([^\"]+)\"", text)
         remote = [a or b for a, b in assets if re.match(r"(https?:)?//", a or b)]
         assert remote == [], page
@@ -147,31 +157,44 @@ def test_transfer_functions_render_as_math(open_page):
     assert outputs.first.locator("mjx-container mjx-mfrac").count() == 1
 
 
-@pytest.mark.parametrize("path", MICROSIM_PAGES)
-def test_microsim_shows_its_picture_and_how_to_run_it(open_page, path):
+@pytest.mark.parametrize("path", MICROSIMS)
+def test_microsim_is_live_in_the_page_without_a_kernel(open_page, path):
+    """Every control driven, and what the page shows compared with the Python model
+    (the checks in tests/browser/microsims/); the picture stays for readers without
+    JavaScript, in <noscript>."""
     page = open_page(f"{path}.html")
-    static = page.locator(".microsim-static")
-    assert static.count() == 1
-    image = static.locator("img[alt='microsim figure']")
-    assert image.evaluate("i => i.naturalWidth") > 300
-    assert "python3 run.py lab" in static.locator(".microsim-live-note").inner_text()
-    assert re.search(r"\d", static.locator("td.readout").first.inner_text())
+    root = page.locator(".microsim")
+    root.first.wait_for(timeout=30_000)
+    assert root.count() == 1
+    checker = importlib.import_module(f"microsims.{MICROSIMS[path]}")
+    points = checker.check(page, root.first)
+    assert points >= 200, f"{path}: {points} settings compared"
+    root.first.scroll_into_view_if_needed()
+    root.first.screenshot(path=str(_browser.artifact(f"book-{path.split('/')[-1]}.png")))
+    fallback = page.locator("noscript").filter(has_text="microsim-static")
+    assert fallback.count() == 1 and 'alt="' in fallback.first.inner_html()
 
 
-@pytest.mark.parametrize("path", ANIMATED)
-def test_microsim_animation_plays(open_page, path):
-    page = open_page(f"{path}.html")
-    animation = page.locator(".microsim-static .animation")
-    frame = animation.locator("img").first
-    slider = animation.locator("input.anim-slider")
-    first_picture = frame.get_attribute("src")
-    animation.locator("button[title='Play']").click()
-    page.wait_for_function("s => Number(s.value) >= 5", arg=slider.element_handle())
-    animation.locator("button[title='Pause']").click()
-    assert frame.get_attribute("src") != first_picture
-    if path == ANIMATED[0]:
-        animation.scroll_into_view_if_needed()
-        page.screenshot(path=str(_browser.artifact("book-microsim-page.png")))
+def test_a_live_microsim_page_stays_within_its_download_budget(browser, site):
+    """What the browser downloads for a microsim page, against a page without one: the
+    difference, the widget manager aside (cached once per site), is at most 1.5 MB."""
+    def downloaded(path: str) -> dict[str, int]:
+        page = browser.new_page()
+        sizes: dict[str, int] = {}
+        page.on("response", lambda r: sizes.__setitem__(r.url, len(r.body())))
+        page.goto(f"{site}/{path}")
+        page.wait_for_load_state("networkidle")
+        page.close()
+        return sizes
+
+    plain = sum(downloaded("notebooks/01-first-order-circuits.html").values())
+    for path in MICROSIMS:
+        sizes = downloaded(f"{path}.html")
+        manager = sum(n for url, n in sizes.items() if WIDGET_MANAGER in url)
+        added = sum(sizes.values()) - manager - plain
+        assert manager > 0, f"{path} loads no widget manager"
+        assert added <= PAGE_BUDGET, \
+            f"{path} adds {added / 1e6:.2f} MB (the manager aside: {manager / 1e6:.2f} MB)"
 
 
 # -- the self-check quiz, without a kernel ------------------------------------------------------
