@@ -1,19 +1,26 @@
-"""The Mass-Spring-Damper Simulator, driven from Python.
+"""The Mass-Spring-Damper Simulator from Python: its reference response and the widget.
 
-Expected numbers come from the chapter's formulas written out here and from
-a numerical integration of m x'' + b x' + k x = F.
+Expected numbers come from the chapter's formulas written out here and from a numerical
+integration of m x'' + b x' + k x = F.  What the browser draws and plays is checked
+against the same reference in tests/browser (microsims/msd.py).
 """
 
+import base64
+import html
+import io
 import itertools
+import json
 import math
+import re
 
 import numpy as np
 import pytest
+from PIL import Image
 from scipy.integrate import solve_ivp
 
 from ctrlmodels import MassSpringDamper
 from ctrlmodels.microsims import MSDSimulator, msd_response
-from ctrlmodels.microsims.msd_simulator import FRAMES, IMPULSE, RANGES, STEP_FORCE
+from ctrlmodels.microsims.msd_simulator import IMPULSE, RANGES, STEP_FORCE, readout_rows
 
 CORNERS = list(itertools.product(RANGES["m"], RANGES["b"], RANGES["k"]))
 
@@ -26,15 +33,9 @@ def integrate(m, b, k, timepts, force=0.0, x0=0.0, v0=0.0):
     return sol.y
 
 
-@pytest.fixture(scope="module")
-def sim():
-    return MSDSimulator()
-
-
 @pytest.mark.parametrize("m, b, k", CORNERS)
-def test_readouts_at_slider_ends(sim, m, b, k):
-    sim.update(m=m, b=b, k=k)
-    r = sim.readouts
+def test_readouts_at_slider_corners(m, b, k):
+    r = MSDSimulator(m=m, b=b, k=k).readouts
     wn, zeta = math.sqrt(k / m), b / (2 * math.sqrt(k * m))
     assert r["wn"] == pytest.approx(wn, rel=1e-12)
     assert r["zeta"] == pytest.approx(zeta, rel=1e-12, abs=1e-15)
@@ -45,122 +46,118 @@ def test_readouts_at_slider_ends(sim, m, b, k):
         assert r["period"] == pytest.approx(2 * math.pi / (wn * math.sqrt(1 - zeta**2)), rel=1e-12)
     else:
         assert r["period"] is None
+    assert r["static_deflection"] == pytest.approx(STEP_FORCE / k)
 
 
 @pytest.mark.parametrize("m, b, k", CORNERS)
 @pytest.mark.parametrize("excitation", ["step", "impulse"])
-def test_plotted_responses_match_integration(sim, m, b, k, excitation):
-    sim.update(m=m, b=b, k=k)
-    sim.apply(excitation)
-    t_shown, x_shown = sim.lines["position"].get_data()
-    _, v_shown = sim.lines["velocity"].get_data()
-    timepts = np.asarray(t_shown) * sim.readouts["span"] / t_shown[-1]
+def test_response_matches_integration(m, b, k, excitation):
+    r = msd_response(MassSpringDamper(m=m, b=b, k=k), excitation)
     if excitation == "step":
-        x, v = integrate(m, b, k, timepts, force=STEP_FORCE)
+        x, v = integrate(m, b, k, r.timepts, force=STEP_FORCE)
     else:                                   # an impulse I from rest gives v(0+) = I/m
-        x, v = integrate(m, b, k, timepts, v0=IMPULSE / m)
-    assert np.allclose(x_shown, x, atol=1e-6 * max(1, np.abs(x).max()))
-    assert np.allclose(v_shown, v, atol=1e-6 * max(1, np.abs(v).max()))
+        x, v = integrate(m, b, k, r.timepts, v0=IMPULSE / m)
+    assert np.allclose(r.x, x, atol=1e-6 * max(1, np.abs(x).max()))
+    assert np.allclose(r.v, v, atol=1e-6 * max(1, np.abs(v).max()))
 
 
-def test_chapter_self_check_numbers(sim):
-    sim.update(m=2.0, b=4.0, k=50.0)
-    assert sim.readouts["wn"] == pytest.approx(5.0)
-    assert sim.readouts["zeta"] == pytest.approx(0.2)
-    assert sim.readouts["damping"] == "underdamped"
-    assert "5 rad/s" in sim.readout_html.value and "0.2" in sim.readout_html.value
+def test_rest_is_no_motion_and_bad_excitation_is_refused():
+    r = msd_response(MassSpringDamper(m=1.0, b=0.0, k=100.0), "rest")
+    assert not r.x.any() and not r.v.any()
+    with pytest.raises(ValueError, match="excitation must be one of rest, step, impulse"):
+        msd_response(MassSpringDamper(m=1.0, b=0.0, k=100.0), "ramp")
 
 
-def test_step_button_applies_the_step_and_plays(sim):
-    sim.reset()
-    sim.step_button.click()
-    assert sim.readouts["excitation"] == "step"
-    assert sim.play.playing and sim.play.value == 0
-    assert sim.drawing.arrow.get_visible()
-
-
-def test_impulse_button_applies_the_impulse(sim):
-    sim.update(m=2.0, b=4.0, k=50.0)
-    sim.impulse_button.click()
-    assert sim.readouts["excitation"] == "impulse"
-    _, v = sim.lines["velocity"].get_data()
-    assert v[0] == pytest.approx(IMPULSE / 2.0)
-
-
-def test_reset_button_puts_the_mass_at_rest(sim):
-    sim.step_button.click()
-    sim.reset_button.click()
-    _, x = sim.lines["position"].get_data()
-    assert sim.readouts["excitation"] == "rest"
-    assert np.all(np.asarray(x) == 0)
-    assert sim.drawing.mass.get_x() == 0
-    assert not sim.play.playing
-
-
-@pytest.mark.parametrize("frame", [0, 1, 17, 60, FRAMES - 1])
-def test_animation_frames_follow_the_response(sim, frame):
-    m, b, k = 2.0, 1.0, 40.0
-    sim.update(m=m, b=b, k=k)
-    sim.apply("step")
-    sim.frame_slider.value = frame                 # what the Play control moves
-    span = sim.readouts["span"]
-    t = frame * span / (FRAMES - 1)
-    x_expected = integrate(m, b, k, np.array([0, t]), force=STEP_FORCE)[0][-1] if t else 0.0
-    assert sim.readouts["time"] == pytest.approx(t, rel=1e-12, abs=1e-12)
-    assert sim.readouts["x"] == pytest.approx(x_expected, abs=1e-7)
-    assert sim.drawing.mass.get_x() == pytest.approx(sim.drawing_shift(x_expected), abs=1e-6)
-    spring_x, _ = sim.drawing.spring.get_data()
-    assert spring_x[-1] == pytest.approx(sim.drawing.mass.get_x())   # spring ends at the mass
-    assert sim.cursors[0].get_xdata()[0] * span / sim.lines["position"].get_xdata()[-1] == \
-        pytest.approx(t, rel=1e-12, abs=1e-12)
-
-
-def test_spring_stretches_in_proportion_to_displacement(sim):
-    sim.update(m=2.0, b=4.0, k=50.0)
-    sim.apply("step")
-    lengths = []
-    for frame in (10, 40, 90):
-        sim.show_frame(frame)
-        spring_x, _ = sim.drawing.spring.get_data()
-        lengths.append((spring_x[-1] - spring_x[0], sim.readouts["x"]))
-    (l0, x0), (l1, x1), (l2, x2) = lengths
-    assert (l1 - l0) / (x1 - x0) == pytest.approx((l2 - l0) / (x2 - x0), rel=1e-9)
-
-
-def test_updates_in_place(sim):
-    fig, line = sim.fig, sim.lines["position"]
-    sim.update(k=120.0)
-    sim.show_frame(5)
-    assert sim.fig is fig and sim.lines["position"] is line
-
-
-@pytest.mark.parametrize("values, match", [
-    ({"m": 0.4}, "m must be between 0.5 and 10"),
-    ({"b": -1.0}, "b must be between 0 and 20"),
-    ({"k": 250.0}, "k must be between 10 and 200"),
-])
-def test_out_of_range_values_are_refused(sim, values, match):
-    with pytest.raises(ValueError, match=match):
-        sim.update(**values)
-
-
-def test_bad_frame_and_excitation_are_refused(sim):
-    with pytest.raises(ValueError, match="frame must be between 0 and"):
-        sim.show_frame(FRAMES)
-    with pytest.raises(ValueError, match="excitation must be one of step, impulse, got .ramp."):
-        sim.apply("ramp")
-    with pytest.raises(TypeError, match="takes m, b, k"):
-        sim.update(R=3)
-
-
-def test_static_view_has_picture_and_kernel_free_animation(sim):
-    html = sim.static_html()
-    assert "data:image/png;base64," in html
-    assert "<script" in html and "anim" in html
-
-
-def test_response_function_needs_no_widgets():
+def test_undamped_impulse_from_the_closed_form():
+    # m = 1 kg, k = 100 N/m, b = 0: x = (I/(m wn)) sin(wn t), wn = 10 rad/s
     r = msd_response(MassSpringDamper(m=1.0, b=0.0, k=100.0), "impulse")
     assert r.damping == "undamped"
     assert r.period == pytest.approx(2 * math.pi / 10.0)
-    assert r.x[0] == 0 and r.v[0] == pytest.approx(IMPULSE)
+    assert np.allclose(r.x, IMPULSE / 10 * np.sin(10 * r.timepts), atol=1e-12)
+    assert np.allclose(r.v, IMPULSE * np.cos(10 * r.timepts), atol=1e-11)
+
+
+def test_hand_worked_default_panel():
+    # m = 2 kg, b = 4 N·s/m, k = 50 N/m: wn = 5 rad/s, zeta = 4/(2·10) = 0.2,
+    # wd = 5·sqrt(0.96) = 4.899 rad/s, T = 2π/wd = 1.283 s, F/k = 10/50 m = 200 mm
+    assert MSDSimulator().readout_rows() == [
+        ("m, b, k", "2 kg, 4 N·s/m, 50 N/m"), ("ωn = √(k/m)", "5 rad/s"),
+        ("ζ = b/(2√(km))", "0.2"), ("damping", "underdamped"),
+        ("period T = 2π/ωd", "1.283 s"), ("input", "step force 10 N"),
+        ("static deflection F/k", "200 mm")]
+
+
+def test_update_reset_and_buttons():
+    sim = MSDSimulator()
+    sim.update(m=8.0, k=200.0)
+    assert sim.readouts["wn"] == pytest.approx(5.0)
+    rows = dict(sim.readout_rows())
+    assert rows["m, b, k"] == "8 kg, 4 N·s/m, 200 N/m"
+    assert rows["static deflection F/k"] == "50 mm"
+    sim.apply("impulse")
+    assert sim.excitation == "impulse" and dict(sim.readout_rows())["input"] == "impulse 2 N·s"
+    sim.reset_position()
+    assert dict(sim.readout_rows())["input"] == "none (at rest)"
+    assert not sim.response_data.x.any()
+    sim.reset()
+    assert (sim.m, sim.b, sim.k) == (2.0, 4.0, 50.0)
+
+
+def test_critical_b_reaches_critical_damping():
+    # 2 sqrt(k m) at m = 2 kg, k = 50 N/m is 20 N·s/m, the b slider's end
+    sim = MSDSimulator(b=20.0)
+    assert sim.readouts["damping"] == "critically damped"
+    assert dict(sim.readout_rows())["period T = 2π/ωd"] == "none (no oscillation)"
+    assert "criticalB: ({m, b, k}) => (2*Math.sqrt(k)*Math.sqrt(m))" in MSDSimulator.physics()
+
+
+@pytest.mark.parametrize("values, match", [
+    ({"m": 0.4}, "m must be between 0.5 and 10 kg on this microsim, got 0.4"),
+    ({"b": -1.0}, "b must be between 0 and 20 N·s/m"),
+    ({"k": 250.0}, "k must be between 10 and 200 N/m"),
+    ({"k": float("nan")}, "k must be between"),
+])
+def test_out_of_range_values_are_refused_and_nothing_is_set(values, match):
+    sim = MSDSimulator()
+    with pytest.raises(ValueError, match=re.escape(match) if "got" in match else match):
+        sim.update(**{"k": 60.0, **values} if "k" not in values else {"m": 5.0, **values})
+    assert (sim.m, sim.k) == (2.0, 50.0)              # checked before any is set
+    with pytest.raises(ValueError, match=match):
+        MSDSimulator(**values)
+
+
+def test_bad_names_and_excitations_are_refused():
+    with pytest.raises(TypeError, match="update\\(\\) takes m, b, k; got 'R'"):
+        MSDSimulator().update(R=3)
+    with pytest.raises(ValueError, match="excitation must be one of step, impulse, got 'ramp'"):
+        MSDSimulator().apply("ramp")
+    with pytest.raises(ValueError, match="excitation must be one of rest, step, impulse"):
+        MSDSimulator(excitation="ramp")
+
+
+def test_display_bundle_has_the_live_widget_and_a_picture_with_alt_text():
+    sim = MSDSimulator(m=1.0, b=0.0, k=100.0, excitation="impulse")
+    data, _ = sim._repr_mimebundle_()
+    assert "application/vnd.jupyter.widget-view+json" in data
+    assert data["text/plain"].startswith("Mass-Spring-Damper Simulator: m = 1 kg, b = 0 N·s/m")
+    img = re.fullmatch(r'<img class="microsim-static" alt="([^"]+)" data-microsim="([^"]+)" '
+                       r'style="max-width:100%" src="data:image/png;base64,([^"]+)"/>',
+                       data["text/html"])
+    assert img, data["text/html"][:300]
+    alt, description, png = (html.unescape(g) for g in img.groups())
+    assert "an impulse of 2 N·s" in alt and "undamped" in alt and "0.6283 s" in alt
+    assert json.loads(description) == {
+        "class": "ctrlmodels.microsims.msd_simulator.MSDSimulator",
+        "values": {"m": 1.0, "b": 0.0, "k": 100.0, "excitation": "impulse"}}
+    assert MSDSimulator(**json.loads(description)["values"]).excitation == "impulse"
+    assert Image.open(io.BytesIO(base64.b64decode(png))).size[0] > 500
+
+
+def test_the_view_gets_the_physics_from_the_laws_and_plays_in_real_time():
+    sim = MSDSimulator()
+    esm = sim._esm
+    assert "A: [[0, 1], [-k/m, -b/m]]" in esm            # sympy's printing of the laws
+    assert "class MassSpringDamperDrawing" in esm and "requestAnimationFrame" in esm
+    assert sim.settings_["speed"] == 1.0
+    assert sim.settings_["readout_labels"] == [label for label, _ in readout_rows(
+        sim.response_data)]

@@ -58,6 +58,8 @@ def critical_value_js(model_class, name: str) -> str:
     _, a1, a0 = den
     roots = sympy.solve(sympy.Eq(a1**2, 4 * a0), symbol)     # zeta = 1, squared
     roots = [r for r in roots if r.is_nonnegative is not False]
+    if len(roots) > 1:      # e.g. ±2·sqrt(k·m) with k >= 0: keep the surely nonnegative one
+        roots = [r for r in roots if r.is_nonnegative] or roots
     if len(roots) != 1:
         raise ValueError(f"no single critical value of {name} for {model_class.__name__}: "
                          f"{roots}")

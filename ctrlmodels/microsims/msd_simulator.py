@@ -2,31 +2,37 @@
 
 * the model, :class:`ctrlmodels.MassSpringDamper`;
 * :func:`msd_response`, parameters and excitation in, arrays and readouts out;
-* :class:`MSDSimulator`, sliders, buttons and a Play control over one figure:
-  the mass, spring and damper drawn in motion beside position and velocity plots.
+* :class:`MSDSimulator`, the widget the browser draws (``js/msd_simulator.js``): the
+  mass, spring and damper moving in real time beside position and velocity plots.
 """
 
 from __future__ import annotations
 
 import dataclasses
 
-import ipywidgets as widgets
 import numpy as np
+import traitlets
 from matplotlib.figure import Figure
 from matplotlib.patches import FancyArrow, Rectangle
 
 from .. import analysis
 from ..mechanical import MassSpringDamper
-from ._view import (REGIME_COLORS, Blitter, MicrosimView, eng, float_slider, html_table,
-                    keep_or_rescale, kernel_free_animation, new_figure, nice_ceiling, plot_first,
-                    side_by_side, static_panel, time_unit)
+from ._browser import Microsim, Parameter
+from ._codegen import constants, critical_value_js, state_space_js, transfer_function_js
+from ._view import REGIME_COLORS, eng, new_figure, nice_ceiling, time_unit
+from .rlc_explorer import REGIME_DASHES
 
 DEFAULTS = {"m": 2.0, "b": 4.0, "k": 50.0}
 RANGES = {"m": (0.5, 10.0), "b": (0.0, 20.0), "k": (10.0, 200.0)}   # kg, N·s/m, N/m
+STEPS = {"m": 0.1, "b": 0.1, "k": 1.0}                              # the sliders' steps
 STEP_FORCE = 10.0      # N
 IMPULSE = 2.0          # N·s
-FRAMES = 121
 EXCITATIONS = ("rest", "step", "impulse")
+POINTS = 601           # samples of the plotted responses
+SPEED = 1.0            # model seconds per second on screen: real time
+IMPULSE_SHOWN = 0.15   # [s] of model time the impulse's arrow stays drawn
+FORCE_PX = 56          # [px] the longest force arrow of a response
+
 
 
 @dataclasses.dataclass(frozen=True)
@@ -133,197 +139,152 @@ class MassSpringDrawing:
         self.arrow.set_visible(force > 0)
 
 
-class MSDSimulator(MicrosimView):
-    """Mass-Spring-Damper Simulator: set m, b, k, push the mass, play the motion.
+
+class MSDSimulator(Microsim):
+    """Mass-Spring-Damper Simulator: set m, b, k, push the mass and watch it move.
 
     Parameters
     ----------
     m : float
-        Initial mass [kg], 0.5 to 10.
+        Mass [kg], 0.5 to 10.
     b : float
-        Initial damping [N·s/m], 0 to 20.
+        Damping [N·s/m], 0 (undamped) to 20.
     k : float
-        Initial stiffness [N/m], 10 to 200.
+        Stiffness [N/m], 10 to 200.
+    excitation : str
+        "step" (a STEP_FORCE from t = 0), "impulse" (IMPULSE at t = 0) or "rest".
 
-    ``update(m=..., b=..., k=...)`` moves sliders from code, ``apply("step")``
-    or ``apply("impulse")`` presses a button, ``reset()`` puts the mass back,
-    ``show_frame(i)`` shows frame i of the animation; ``readouts`` holds the
-    numbers shown.
+    The browser draws it (``js/msd_simulator.js``) and plays the motion in real time.
+    ``update(m=..., b=..., k=...)`` sets the parameters from code, ``apply("step")``
+    or ``apply("impulse")`` presses a button (the page plays it), ``reset_position()``
+    puts the mass back at rest; ``readouts`` holds the numbers the page shows.
     """
 
-    RANGES = RANGES
-    READOUTS = ("readout_html",)
-    FRAMES = FRAMES
+    SCRIPT = "msd_simulator.js"
+    LIBRARY_EXTRA = ("mechanical_drawing.js",)
+    m = Parameter(DEFAULTS["m"], *RANGES["m"], "kg")
+    b = Parameter(DEFAULTS["b"], *RANGES["b"], "N·s/m")
+    k = Parameter(DEFAULTS["k"], *RANGES["k"], "N/m")
+    excitation = traitlets.Unicode("step").tag(sync=True)
 
-    def __init__(self, m: float = DEFAULTS["m"], b: float = DEFAULTS["b"],
-                 k: float = DEFAULTS["k"]):
-        self.model = MassSpringDamper(m=m, b=b, k=k)
-        for name in ("m", "b", "k"):
-            self.check_range(name, getattr(self.model, name))
-        self.sliders = {
-            "m": float_slider("m [kg]", m, *RANGES["m"], 0.1),
-            "b": float_slider("b [N·s/m]", b, *RANGES["b"], 0.1),
-            "k": float_slider("k [N/m]", k, *RANGES["k"], 1.0, ".0f"),
-        }
-        self.step_button = widgets.Button(description="Step force", icon="arrow-right",
-                                          tooltip=f"Apply a constant {STEP_FORCE:g} N from t = 0")
-        self.impulse_button = widgets.Button(description="Impulse", icon="bolt",
-                                             tooltip=f"Strike the mass with {IMPULSE:g} N·s")
-        self.reset_button = widgets.Button(description="Reset position", icon="undo")
-        self._make_player()
-        self.readout_html = widgets.HTML()
-        self.excitation = "step"
-        self._span = self._x_limit = self._v_limit = None
-        self.frame = FRAMES - 1
-        self._build_figure()
-        self._render(self.model)
-        self._watch_sliders()
-        self.step_button.on_click(lambda _: self.apply("step"))
-        self.impulse_button.on_click(lambda _: self.apply("impulse"))
-        self.reset_button.on_click(lambda _: self.reset())
+    def __init__(self, excitation: str = "step", **values):
+        super().__init__(**values)
+        self.excitation = excitation
 
-    # ------------------------------------------------------------------ figure
-    def _build_figure(self):
-        fig = self.fig = new_figure((7.6, 3.4))
-        self.drawing = MassSpringDrawing(fig.add_axes((0.0, 0.1, 0.46, 0.8)))
-        ax_x = self.ax_x = fig.add_axes((0.56, 0.42, 0.42, 0.52))
-        ax_v = self.ax_v = fig.add_axes((0.56, 0.13, 0.42, 0.21), sharex=ax_x)
-        ax_x.set_ylabel("position x [m]", fontsize=9)
-        ax_v.set_ylabel("v [m/s]", fontsize=9)
-        ax_x.tick_params(labelbottom=False, labelsize=8)
-        ax_v.tick_params(labelsize=8)
-        for ax in (ax_x, ax_v):
-            ax.axhline(0, color="0.5", lw=0.8)
-            ax.grid(alpha=0.3)
-        self.position_line, = ax_x.plot([], [], lw=2)
-        self.velocity_line, = ax_v.plot([], [], lw=1.5)
-        self.cursors = [ax.axvline(0, color="k", lw=0.8) for ax in (ax_x, ax_v)]
-        self.dots = [ax.plot([], [], "o", color="k", ms=5)[0] for ax in (ax_x, ax_v)]
-        self.lines = {"position": self.position_line, "velocity": self.velocity_line}
-        self.blitter = Blitter(fig, [self.position_line, self.velocity_line],
-                               fast=[*self.drawing.artists, *self.cursors, *self.dots])
+    @traitlets.validate("excitation")
+    def _check_excitation(self, proposal):
+        if proposal["value"] not in EXCITATIONS:
+            raise ValueError(f"excitation must be one of {', '.join(EXCITATIONS)}, "
+                             f"got {proposal['value']!r}")
+        return proposal["value"]
 
-    # ------------------------------------------------------------------ controls
+    @classmethod
+    def physics(cls) -> str:
+        return constants("PHYSICS", ss=state_space_js(MassSpringDamper, ("x", "v", "f_b")),
+                         tf=transfer_function_js(MassSpringDamper, "f", "x"),
+                         criticalB=critical_value_js(MassSpringDamper, "b"))
+
+    def settings(self) -> dict:
+        return {**super().settings(), "colors": REGIME_COLORS, "dashes": REGIME_DASHES,
+                "tolerance": analysis.ZETA_TOLERANCE, "steps": STEPS, "points": POINTS,
+                "step_force": STEP_FORCE, "impulse": IMPULSE, "speed": SPEED,
+                "impulse_shown": IMPULSE_SHOWN, "force_px": FORCE_PX,
+                "speed_note": SPEED_NOTE, "critical_note": critical_label(),
+                "readout_labels": [label for label, _ in readout_rows(self.response_data)]}
+
+    def state_values(self) -> dict:
+        return {**self.values(), "excitation": self.excitation}
+
     def apply(self, excitation: str) -> None:
-        """Press a button: 'step' or 'impulse' (from rest), then play from the start."""
-        self._start("excitation", excitation, ("step", "impulse"))
+        """Press a button: "step" or "impulse", from rest; the page plays the motion."""
+        if excitation not in ("step", "impulse"):
+            raise ValueError(f"excitation must be one of step, impulse, got {excitation!r}")
+        self.excitation = excitation
 
-    def reset(self) -> None:
-        """Put the mass back at rest at x = 0, with no force."""
+    def reset_position(self) -> None:
+        """The Reset position button: the mass at rest at x = 0, no force."""
         self.excitation = "rest"
-        self.frame = 0
-        self._render(self.model)
-        self._play_from_start(playing=False)
 
-    def _render_values(self, values: dict[str, float]) -> None:
-        self._render(dataclasses.replace(self.model, **values))
+    @property
+    def model(self) -> MassSpringDamper:
+        return MassSpringDamper(m=self.m, b=self.b, k=self.k)
 
-    # ------------------------------------------------------------------ drawing
-    @plot_first
-    def _render(self, model: MassSpringDamper) -> None:
-        self.model = model
-        needed = analysis.time_window(model.wn, model.zeta)
-        span = self._span if self._span and needed <= self._span <= 3 * needed else None
-        r = self.response_data = msd_response(model, self.excitation, span)
-        scale, unit = time_unit(r.span)
-        self._scale = scale
-        color = REGIME_COLORS[r.damping]
-        self.position_line.set_data(r.timepts / scale, r.x)
-        self.velocity_line.set_data(r.timepts / scale, r.v)
-        self.position_line.set_color(color)
-        self.velocity_line.set_color(color)
-        self.readout_html.value = readout_table(r)
-
-        x_limit = keep_or_rescale(self._x_limit, 1.05 * max(np.abs(r.x).max(), 1e-3))
-        v_limit = keep_or_rescale(self._v_limit, 1.05 * max(np.abs(r.v).max(), 1e-3))
-        rescaled = (r.span, x_limit, v_limit) != (self._span, self._x_limit, self._v_limit)
-        if rescaled:
-            self.blitter.new_axes()
-        self._span, self._x_limit, self._v_limit = r.span, x_limit, v_limit
-        self._place(self.frame)
-        if rescaled:
-            self.ax_x.set_xlim(0, r.span / scale)
-            self.ax_x.set_ylim(-x_limit, x_limit)
-            self.ax_v.set_ylim(-v_limit, v_limit)
-            self.ax_v.set_xlabel(f"time t [{unit}]", fontsize=9)
-            self.blitter.full_redraw()
-        else:
-            self.blitter.update()
-
-    def drawing_shift(self, x: float) -> float:
-        """Drawing units the mass moves for a displacement x [m] (the plot's limit -> 1.6)."""
-        return 1.6 * x / self._x_limit
-
-    def _place(self, frame: int) -> None:
-        r = self.response_data
-        i = self.frame_index(frame)
-        t = r.timepts[i] / self._scale
-        show_force = r.force[i] if r.excitation == "step" else (
-            STEP_FORCE if r.excitation == "impulse" and frame == 0 else 0.0)
-        self.drawing.place(self.drawing_shift(r.x[i]), show_force)
-        for cursor, dot, y in zip(self.cursors, self.dots, (r.x[i], r.v[i]), strict=True):
-            cursor.set_xdata([t, t])
-            dot.set_data([t], [y])
+    @property
+    def response_data(self) -> MSDResponse:
+        return msd_response(self.model, self.excitation)
 
     @property
     def readouts(self) -> dict:
-        """The numbers the panel shows, unformatted (SI units)."""
+        """The numbers the page shows, from the Python model (SI units)."""
         r = self.response_data
-        i = self.frame_index(self.frame)
         return {"m": r.model.m, "b": r.model.b, "k": r.model.k, "wn": r.wn, "zeta": r.zeta,
                 "damping": r.damping, "period": r.period, "excitation": r.excitation,
-                "span": r.span, "time": r.timepts[i], "x": r.x[i], "v": r.v[i]}
+                "span": r.span, "static_deflection": STEP_FORCE / r.model.k}
 
-    # ------------------------------------------------------------------ display
-    @property
-    def widget(self) -> widgets.Widget:
-        """The whole microsim as one ipywidgets box."""
-        canvas = self.blitter.widget
-        buttons = widgets.HBox([self.step_button, self.impulse_button, self.reset_button])
-        player = widgets.HBox([self.play, self.frame_slider])
-        controls = widgets.VBox([*self.sliders.values(), buttons, player])
-        return widgets.VBox([canvas, side_by_side(controls, self.readout_html)])
+    def readout_rows(self) -> list[tuple[str, str]]:
+        """The parameter panel's rows, (label, text), as the page shows them."""
+        return readout_rows(self.response_data)
 
     def __repr__(self) -> str:
         r = self.response_data
         return (f"Mass-Spring-Damper Simulator: m = {r.model.m:.3g} kg, b = {r.model.b:.3g} N·s/m, "
                 f"k = {r.model.k:.3g} N/m; ωn = {r.wn:.4g} rad/s, ζ = {r.zeta:.4g} ({r.damping})")
 
-    def animation_html(self, frames: int = 40) -> str:
-        """The motion of the mass as a JavaScript animation that plays without a kernel."""
-        fig = Figure(figsize=(4.2, 1.9), dpi=72)
-        drawing = MassSpringDrawing(fig.add_axes((0, 0, 1, 0.86)))
-        label = fig.text(0.02, 0.9, "", fontsize=9)
+    def alt_text(self) -> str:
         r = self.response_data
+        what = {"step": f"a {STEP_FORCE:g} N step force", "rest": "no force (at rest)",
+                "impulse": f"an impulse of {IMPULSE:g} N·s"}[r.excitation]
+        period = "" if r.period is None else f", damped period {r.period:.4g} s"
+        return (f"Position and velocity of a mass-spring-damper with m = {r.model.m:.3g} kg, "
+                f"b = {r.model.b:.3g} N·s/m, k = {r.model.k:.3g} N/m after {what}: "
+                f"{r.damping}, ζ = {r.zeta:.4g}, ωn = {r.wn:.4g} rad/s{period}, "
+                f"over {eng(r.span, 's')}.")
 
-        def draw(n):
-            i = round(n * (len(r.timepts) - 1) / (frames - 1))
-            force = r.force[i] if r.excitation == "step" else (
-                STEP_FORCE if r.excitation == "impulse" and n == 0 else 0.0)
-            drawing.place(self.drawing_shift(r.x[i]), force)
-            label.set_text(f"{r.excitation}: t = {r.timepts[i]:.2f} s, x = {r.x[i] * 100:.1f} cm")
-            return [*drawing.artists, label]
+    def static_figure(self) -> Figure:
+        """The mass at the end of the span beside its position and velocity plots."""
+        r = self.response_data
+        fig = new_figure((7.6, 3.6))
+        drawing = MassSpringDrawing(fig.add_axes((0.0, 0.36, 0.44, 0.6)))
+        ax_x = fig.add_axes((0.56, 0.45, 0.42, 0.48))
+        ax_v = fig.add_axes((0.56, 0.13, 0.42, 0.22), sharex=ax_x)
+        scale, unit = time_unit(r.span)
+        limit = 1.05 * max(np.abs(r.x).max(), 1e-3)
+        drawing.place(1.6 * r.x[-1] / limit, STEP_FORCE if r.excitation == "step" else 0.0)
+        color, dashes = REGIME_COLORS[r.damping], REGIME_DASHES[r.damping] or (None, None)
+        ax_x.plot(r.timepts / scale, r.x, lw=2, color=color, dashes=dashes)
+        ax_v.plot(r.timepts / scale, r.v, lw=1.5, color=color, dashes=dashes)
+        ax_x.set(xlim=(0, r.span / scale), ylim=(-limit, limit))
+        ax_x.set_ylabel("position x [m]", fontsize=9)
+        ax_v.set_ylabel("v [m/s]", fontsize=9)
+        ax_v.set_xlabel(f"time t [{unit}]", fontsize=9)
+        ax_x.tick_params(labelbottom=False, labelsize=8)
+        ax_v.tick_params(labelsize=8)
+        for ax in (ax_x, ax_v):
+            ax.axhline(0, color="0.5", lw=0.8)
+            ax.grid(alpha=0.3)
+        text = "\n".join(f"{label}: {value}" for label, value in readout_rows(r))
+        fig.text(0.01, 0.33, text, va="top", fontsize=8, family="DejaVu Sans")
+        return fig
 
-        return kernel_free_animation(fig, draw, frames)
 
-    def static_html(self) -> str:
-        """The microsim as it stands, as HTML that needs no kernel: picture and animation."""
-        return (static_panel(self.blitter.png(), self.readout_html.value)
-                + self.animation_html())
+SPEED_NOTE = ("Plays in real time: one second on screen is one second of the model "
+              "(a heavier mass swings visibly slower).")
 
 
+def critical_label() -> str:
+    return (f"critically damped: |ζ − 1| ≤ {analysis.ZETA_TOLERANCE:g}; "
+            "Critical b sets b = 2√(km)")
 
-def readout_table(r: MSDResponse) -> str:
-    """The parameter panel as an HTML table."""
-    rows = [
+
+def readout_rows(r: MSDResponse) -> list[tuple[str, str]]:
+    """The parameter panel, (label, value) as plain text, as the page shows it."""
+    return [
         ("m, b, k", f"{r.model.m:.3g} kg, {r.model.b:.3g} N·s/m, {r.model.k:.3g} N/m"),
-        ("ω<sub>n</sub> = √(k/m)", f"{r.wn:.4g} rad/s"),
+        ("ωn = √(k/m)", f"{r.wn:.4g} rad/s"),
         ("ζ = b/(2√(km))", f"{r.zeta:.4g}"),
-        ("damping", f"<b style='color:{REGIME_COLORS[r.damping]}'>{r.damping}</b>"),
-        ("period T = 2π/ω<sub>d</sub>", "none (no oscillation)" if r.period is None
-         else f"{r.period:.4g} s"),
+        ("damping", r.damping),
+        ("period T = 2π/ωd", "none (no oscillation)" if r.period is None else f"{r.period:.4g} s"),
         ("input", {"step": f"step force {STEP_FORCE:g} N", "impulse": f"impulse {IMPULSE:g} N·s",
                    "rest": "none (at rest)"}[r.excitation]),
         ("static deflection F/k", eng(STEP_FORCE / r.model.k, "m")),
     ]
-    return html_table(rows)
