@@ -27,6 +27,7 @@ function render({ model, el }) {
   const S = model.get("settings_");
   const names = ["R", "L", "C"], units = { R: "Ω", L: "H", C: "F" };
   const root = html("div", { class: "microsim microsim-rlc" }, el);
+  ownKeys(root);
   root.innerHTML = `<style>
     .microsim-rlc { font: 13px sans-serif; color: #222; }
     .microsim-rlc .row { display: flex; flex-wrap: wrap; gap: 12px; align-items: flex-start; }

@@ -19,6 +19,13 @@ function html(tag, attrs = {}, parent = null, text = null) {
   return el;
 }
 
+// The keys pressed in a microsim are its own: JupyterLab's notebook would otherwise take
+// the arrow keys of a slider (to move between cells) and the Enter of a button.
+function ownKeys(root) {
+  root.setAttribute("data-lm-suppress-shortcuts", "true");
+  root.addEventListener("keydown", (event) => event.stopPropagation());
+}
+
 let uniqueId = 0;
 const nextId = (stem) => `${stem}-${Date.now().toString(36)}-${uniqueId++}`;
 
