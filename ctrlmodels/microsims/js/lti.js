@@ -211,6 +211,7 @@ function bisect(f, a, b) {
 // response C e^{At} B u) are sampled finely enough to see every extremum; the peak
 // and the last exit from the band are then found by bisection on the exact solution.
 // (Python: analysis.second_order_metrics, for the models it covers.)
+const MAX_SAMPLES = 50000;
 function stepMetrics(sys, u, out, poles, band) {
   const n = sys.A.length, rest = new Array(n).fill(0), free = u.map(() => 0);
   const direct = sys.D[out].reduce((s, d, j) => s + d * u[j], 0);
@@ -221,8 +222,12 @@ function stepMetrics(sys, u, out, poles, band) {
   const oscillation = wd > 0 ? 4 * Math.PI / wd : 0;
   const horizon = slowest > 0 ? Math.max(Math.log(1e3 / band) / slowest, oscillation)
     : 5 * oscillation;
-  const h = Math.min(horizon / 4000, wd > 0 ? Math.PI / (8 * wd) : Infinity);
+  // 16 samples per period, but at most MAX_SAMPLES (then at least 4.6 per period over the
+  // horizon of the lightest damping: R = 1 Ω, L = 1 H, C = 0.1 µF takes 3900 periods to settle)
+  const h = Math.max(Math.min(horizon / 4000, wd > 0 ? Math.PI / (8 * wd) : Infinity),
+    horizon / MAX_SAMPLES);
   const points = Math.ceil(horizon / h) + 1;
+  const perPeriod = wd > 0 ? 2 * Math.PI / (wd * h) : Infinity;
   const Bu = matvec(sys.B, u);
   const step = simulate(sys, u, rest, h, points), response = step.y[out];
   const impulse = simulate(sys, free, Bu, h, points), slope = impulse.y[out];
@@ -254,15 +259,24 @@ function stepMetrics(sys, u, out, poles, band) {
   let kOut = points - 1;                   // the last sample outside the band
   while (kOut >= 0 && Math.abs(response[kOut] - final) <= limit) kOut--;
   let last = kOut * h, lastIndex = kOut;      // the last time outside, in sample interval
-  // the extrema after it may still leave the band between two samples inside it:
-  // at 16 samples per period a sample is within cos(π/16) of its extremum; the
-  // extrema decay, so the first one found inside the band ends the search
+  // The extrema after it may still leave the band between two samples inside it: a
+  // sample is within cos(π/perPeriod) of its extremum.  The extrema of a stable
+  // response decay, so those outside are the first of these candidates: a bisection
+  // over them finds the last one (a few refinements, however many periods are left).
+  const reach = limit * Math.cos(Math.PI / Math.min(perPeriod, 1e9));
+  const candidates = [];
   for (let k = Math.max(kOut, 0); k + 1 < points; k++) {
     if (!turns(k)) continue;
-    const sampled = Math.max(Math.abs(response[k] - final), Math.abs(response[k + 1] - final));
-    if (sampled < limit * Math.cos(Math.PI / 16)) break;
-    const t = extremum(k);
-    if (beyond(t) <= 0) break;
+    if (Math.max(Math.abs(response[k] - final), Math.abs(response[k + 1] - final)) < reach) break;
+    candidates.push(k);
+  }
+  let lo = 0, hi = candidates.length;          // candidates[0, lo) outside, [hi, ...) inside
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1, t = extremum(candidates[mid]);
+    if (beyond(t) > 0) lo = mid + 1; else hi = mid;
+  }
+  if (lo > 0) {
+    const k = candidates[lo - 1], t = extremum(k);
     if (t > last) { last = t; lastIndex = k; }
   }
   const settling = kOut < 0 ? 0 : bisect(beyond, last, (lastIndex + 1) * h);
