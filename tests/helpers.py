@@ -17,5 +17,10 @@ def assert_response_matches(actual, expected, rtol=1e-6, atol=1e-9):
 
 
 def same(expected, actual) -> bool:
-    """Two sympy expressions are equal."""
-    return sympy.simplify(expected - actual) == 0
+    """Two sympy expressions are equal.
+
+    Their difference brought over one denominator and cancelled is 0 exactly when two
+    rational functions are equal (a proof, and several times quicker than simplify);
+    simplify is the fall-back for whatever that leaves (roots, exponentials)."""
+    difference = expected - actual
+    return sympy.cancel(sympy.together(difference)) == 0 or sympy.simplify(difference) == 0

@@ -22,6 +22,7 @@ s/m² (head per unit flow), the turbulent outlet coefficient k_v in m^2.5/s
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import inspect
 import math
@@ -182,14 +183,23 @@ def valid_kwargs(cls) -> dict[str, float]:
     return {name: 1.0 for name in cls.parameters()}
 
 
-FIELDS = [pytest.param(cls, name, id=f"{cls.__name__}.{name}")
-          for cls in MODEL_CLASSES for name in cls.parameters()]
-REQUIRED_FIELDS = [p for p in FIELDS if (p.values[0].__name__, p.values[1]) not in DEFAULTS]
+# one test per model and claim, each over every field of the model (and every value):
+# 23 models instead of 2800 cases, a note on a failure naming the field and value
+CLASSES = [pytest.param(cls, id=cls.__name__) for cls in MODEL_CLASSES]
 
 
-def with_values(values):
-    return [pytest.param(cls, name, value, id=f"{cls.__name__}.{name}={value!r}")
-            for cls in MODEL_CLASSES for name in cls.parameters() for value in values]
+def required_fields(cls) -> list[str]:
+    return [name for name in cls.parameters() if (cls.__name__, name) not in DEFAULTS]
+
+
+@contextlib.contextmanager
+def case(cls, name, *value):
+    """Name the field (and value) under test on whatever fails inside."""
+    try:
+        yield
+    except BaseException as exc:
+        exc.add_note(f"case: {cls.__name__}.{name}" + (f" = {value[0]!r}" if value else ""))
+        raise
 
 
 def build(cls, name, value):
@@ -226,48 +236,58 @@ def test_every_fluid_and_thermal_field_has_an_expected_unit():
     assert fields == set(FLUID_THERMAL_UNITS)
 
 
-@pytest.mark.parametrize(("cls", "name"), FIELDS)
-def test_declared_unit_is_the_si_unit_of_the_symbol(cls, name):
-    assert cls.parameters()[name]["unit"] == expected_unit(cls, name)
+@pytest.mark.parametrize("cls", CLASSES)
+def test_declared_unit_is_the_si_unit_of_the_symbol(cls):
+    for name in cls.parameters():
+        with case(cls, name):
+            assert cls.parameters()[name]["unit"] == expected_unit(cls, name)
 
 
-@pytest.mark.parametrize(("cls", "name"), FIELDS)
-def test_declared_rule(cls, name):
-    rule = "nonnegative" if (cls.__name__, name) in NONNEGATIVE else "positive"
-    rule = "positive or open" if (cls.__name__, name) in OPEN else rule
-    assert cls.parameters()[name]["rule"] == rule
+@pytest.mark.parametrize("cls", CLASSES)
+def test_declared_rule(cls):
+    for name in cls.parameters():
+        rule = "nonnegative" if (cls.__name__, name) in NONNEGATIVE else "positive"
+        rule = "positive or open" if (cls.__name__, name) in OPEN else rule
+        with case(cls, name):
+            assert cls.parameters()[name]["rule"] == rule
 
 
 # ---------------------------------------------------------------- bad values
 
 
-@pytest.mark.parametrize(("cls", "name", "value"), with_values([-2.0, -1e-30, -5]))
-def test_negative_value_is_refused(cls, name, value):
-    message = (rf"{name} must be {re.escape(expected_rule(cls, name))} "
-               rf"\[{unit_pattern(cls, name)}\], got {re.escape(repr(float(value)))}")
-    with pytest.raises(ValueError, match=message):
-        build(cls, name, value)
+@pytest.mark.parametrize("cls", CLASSES)
+def test_negative_value_is_refused(cls):
+    for name in cls.parameters():
+        for value in (-2.0, -1e-30, -5):
+            message = (rf"{name} must be {re.escape(expected_rule(cls, name))} "
+                       rf"\[{unit_pattern(cls, name)}\], got {re.escape(repr(float(value)))}")
+            with case(cls, name, value), pytest.raises(ValueError, match=message):
+                build(cls, name, value)
 
 
-@pytest.mark.parametrize(("cls", "name"), FIELDS)
-def test_zero_is_refused_unless_nonnegative(cls, name):
-    if (cls.__name__, name) in NONNEGATIVE:
-        assert getattr(build(cls, name, 0), name) == 0.0
-    else:
-        rule, unit = re.escape(expected_rule(cls, name)), unit_pattern(cls, name)
-        with pytest.raises(ValueError, match=rf"{name} must be {rule} \[{unit}\], got 0\.0"):
-            build(cls, name, 0)
+@pytest.mark.parametrize("cls", CLASSES)
+def test_zero_is_refused_unless_nonnegative(cls):
+    for name in cls.parameters():
+        with case(cls, name, 0):
+            if (cls.__name__, name) in NONNEGATIVE:
+                assert getattr(build(cls, name, 0), name) == 0.0
+            else:
+                rule, unit = re.escape(expected_rule(cls, name)), unit_pattern(cls, name)
+                with pytest.raises(ValueError,
+                                   match=rf"{name} must be {rule} \[{unit}\], got 0\.0"):
+                    build(cls, name, 0)
 
 
-NON_FINITE = [p for p in with_values([math.nan, math.inf, -math.inf])
-              if not ((p.values[0].__name__, p.values[1]) in OPEN and p.values[2] == math.inf)]
-
-
-@pytest.mark.parametrize(("cls", "name", "value"), NON_FINITE)
-def test_non_finite_value_is_refused(cls, name, value):
-    message = rf"{name} must be finite \[{unit_pattern(cls, name)}\], got {re.escape(repr(value))}"
-    with pytest.raises(ValueError, match=message):
-        build(cls, name, value)
+@pytest.mark.parametrize("cls", CLASSES)
+def test_non_finite_value_is_refused(cls):
+    for name in cls.parameters():
+        for value in (math.nan, math.inf, -math.inf):
+            if (cls.__name__, name) in OPEN and value == math.inf:
+                continue        # test_infinity_leaves_an_open_element_out
+            message = (rf"{name} must be finite \[{unit_pattern(cls, name)}\], "
+                       rf"got {re.escape(repr(value))}")
+            with case(cls, name, value), pytest.raises(ValueError, match=message):
+                build(cls, name, value)
 
 
 @pytest.mark.parametrize(("cls", "name"), [pytest.param(c, n, id=f"{c.__name__}.{n}")
@@ -281,46 +301,55 @@ BAD_TYPES = [1 + 0j, 2j, True, False, "1", None, np.array([1.0]), np.array(1.0),
              np.array([1.0, 2.0]), np.True_, [1.0]]
 
 
-@pytest.mark.parametrize(("cls", "name", "value"), with_values(BAD_TYPES))
-def test_wrong_type_is_refused(cls, name, value):
-    message = (rf"{name} must be a real number in \[{unit_pattern(cls, name)}\], "
-               rf"got {re.escape(repr(value))} of type {type(value).__name__}")
-    with pytest.raises(TypeError, match=message):
-        build(cls, name, value)
+@pytest.mark.parametrize("cls", CLASSES)
+def test_wrong_type_is_refused(cls):
+    for name in cls.parameters():
+        for value in BAD_TYPES:
+            message = (rf"{name} must be a real number in \[{unit_pattern(cls, name)}\], "
+                       rf"got {re.escape(repr(value))} of type {type(value).__name__}")
+            with case(cls, name, value), pytest.raises(TypeError, match=message):
+                build(cls, name, value)
 
 
 # ---------------------------------------------------------------- accepted values
 
 
-@pytest.mark.parametrize(("cls", "name", "value"),
-                         with_values([3, 2.5, np.float64(2.5), np.int64(3), np.float32(0.5),
-                                      Fraction(1, 4)]))
-def test_real_numbers_are_stored_as_plain_floats(cls, name, value):
-    stored = getattr(build(cls, name, value), name)
-    assert type(stored) is float
-    assert stored == pytest.approx(float(value), rel=1e-15, abs=0)
+@pytest.mark.parametrize("cls", CLASSES)
+def test_real_numbers_are_stored_as_plain_floats(cls):
+    for name in cls.parameters():
+        for value in (3, 2.5, np.float64(2.5), np.int64(3), np.float32(0.5), Fraction(1, 4)):
+            with case(cls, name, value):
+                stored = getattr(build(cls, name, value), name)
+                assert type(stored) is float
+                assert stored == pytest.approx(float(value), rel=1e-15, abs=0)
 
 
-@pytest.mark.parametrize(("cls", "name"), FIELDS)
-def test_pint_quantity_is_converted_to_si(cls, name):
-    value, si_value = quantity(cls, name)
-    stored = getattr(build(cls, name, value), name)
-    assert type(stored) is float
-    assert stored == pytest.approx(si_value, rel=1e-12, abs=0)
+@pytest.mark.parametrize("cls", CLASSES)
+def test_pint_quantity_is_converted_to_si(cls):
+    for name in cls.parameters():
+        value, si_value = quantity(cls, name)
+        with case(cls, name, value):
+            stored = getattr(build(cls, name, value), name)
+            assert type(stored) is float
+            assert stored == pytest.approx(si_value, rel=1e-12, abs=0)
 
 
-@pytest.mark.parametrize(("cls", "name"), FIELDS)
-def test_pint_quantity_of_wrong_dimension_is_refused(cls, name):
-    message = rf"{name} must be a quantity in {unit_pattern(cls, name)}"
-    with pytest.raises(ValueError, match=message):
-        build(cls, name, wrong_dimension(cls, name))
+@pytest.mark.parametrize("cls", CLASSES)
+def test_pint_quantity_of_wrong_dimension_is_refused(cls):
+    for name in cls.parameters():
+        message = rf"{name} must be a quantity in {unit_pattern(cls, name)}"
+        value = wrong_dimension(cls, name)
+        with case(cls, name, value), pytest.raises(ValueError, match=message):
+            build(cls, name, value)
 
 
-@pytest.mark.parametrize(("cls", "name"), FIELDS)
-def test_negative_pint_quantity_is_refused(cls, name):
-    value, _ = quantity(cls, name)
-    with pytest.raises(ValueError, match=rf"{name} must be {re.escape(expected_rule(cls, name))}"):
-        build(cls, name, -value)
+@pytest.mark.parametrize("cls", CLASSES)
+def test_negative_pint_quantity_is_refused(cls):
+    for name in cls.parameters():
+        value, _ = quantity(cls, name)
+        message = rf"{name} must be {re.escape(expected_rule(cls, name))}"
+        with case(cls, name, -value), pytest.raises(ValueError, match=message):
+            build(cls, name, -value)
 
 
 def test_pint_quantity_in_si_spelling_of_a_derived_unit():
@@ -368,12 +397,13 @@ def test_positional_arguments_are_refused(cls):
         cls(*valid_kwargs(cls).values())
 
 
-@pytest.mark.parametrize(("cls", "name"), REQUIRED_FIELDS)
-def test_missing_parameter_is_refused(cls, name):
-    kwargs = valid_kwargs(cls)
-    del kwargs[name]
-    with pytest.raises(TypeError, match=f"'{name}'"):
-        cls(**kwargs)
+@pytest.mark.parametrize("cls", CLASSES)
+def test_missing_parameter_is_refused(cls):
+    for name in required_fields(cls):
+        kwargs = valid_kwargs(cls)
+        del kwargs[name]
+        with case(cls, name), pytest.raises(TypeError, match=f"'{name}'"):
+            cls(**kwargs)
 
 
 @pytest.mark.parametrize(("cls", "name", "default"),
@@ -395,11 +425,12 @@ def test_fields_with_defaults_are_the_expected_ones():
     assert with_default == set(DEFAULTS)
 
 
-@pytest.mark.parametrize(("cls", "name"), FIELDS)
-def test_assignment_to_a_field_is_refused(cls, name):
+@pytest.mark.parametrize("cls", CLASSES)
+def test_assignment_to_a_field_is_refused(cls):
     model = cls(**valid_kwargs(cls))
-    with pytest.raises(dataclasses.FrozenInstanceError):
-        setattr(model, name, 2.0)
+    for name in cls.parameters():
+        with case(cls, name), pytest.raises(dataclasses.FrozenInstanceError):
+            setattr(model, name, 2.0)
 
 
 @pytest.mark.parametrize("cls", MODEL_CLASSES, ids=lambda c: c.__name__)
@@ -412,20 +443,23 @@ def test_new_attributes_cannot_be_added(cls):
     assert not hasattr(model, "extra")
 
 
-@pytest.mark.parametrize(("cls", "name"), FIELDS)
-def test_replace_revalidates(cls, name):
+@pytest.mark.parametrize("cls", CLASSES)
+def test_replace_revalidates(cls):
     model = cls(**valid_kwargs(cls))
-    with pytest.raises(ValueError, match=rf"{name} must be"):
-        dataclasses.replace(model, **{name: -1.0})
+    for name in cls.parameters():
+        with case(cls, name, -1.0), pytest.raises(ValueError, match=rf"{name} must be"):
+            dataclasses.replace(model, **{name: -1.0})
 
 
-@pytest.mark.parametrize(("cls", "name"), FIELDS)
-def test_replace_converts_quantities_and_leaves_the_original_alone(cls, name):
+@pytest.mark.parametrize("cls", CLASSES)
+def test_replace_converts_quantities_and_leaves_the_original_alone(cls):
     model = cls(**valid_kwargs(cls))
-    value, si_value = quantity(cls, name)
-    variant = dataclasses.replace(model, **{name: value})
-    assert getattr(variant, name) == pytest.approx(si_value, rel=1e-12, abs=0)
-    assert getattr(model, name) == 1.0
+    for name in cls.parameters():
+        value, si_value = quantity(cls, name)
+        with case(cls, name, value):
+            variant = dataclasses.replace(model, **{name: value})
+            assert getattr(variant, name) == pytest.approx(si_value, rel=1e-12, abs=0)
+            assert getattr(model, name) == 1.0
 
 
 def test_models_with_equal_values_are_equal_and_hashable():
