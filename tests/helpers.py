@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+import scipy.linalg
 import sympy
 
 
@@ -24,3 +25,32 @@ def same(expected, actual) -> bool:
     simplify is the fall-back for whatever that leaves (roots, exponentials)."""
     difference = expected - actual
     return sympy.cancel(sympy.together(difference)) == 0 or sympy.simplify(difference) == 0
+
+
+def linear_response(A, B, x0, timepts, u=1.0, amplitude=0.0, omega=0.0):
+    """The exact solution of x' = A x + B u(t), x(t0) = x0, on evenly spaced ``timepts``,
+    for the input u(t) = u + amplitude sin(omega t) (rows: the states).
+
+    A reference for the models' responses computed from the differential equation the
+    test writes out, not from the model: the input is made by three more states (the
+    constant, and a harmonic oscillator for the sine), so the whole z = (x, u,
+    amplitude sin(omega t), amplitude cos(omega t)) obeys z' = M z, and each sample is
+    the previous one times the matrix exponential expm(M dt), exact to rounding (where
+    a tight-tolerance ODE integration costs seconds)."""
+    A = np.atleast_2d(np.asarray(A, dtype=float))
+    n = A.shape[0]
+    B = np.asarray(B, dtype=float).reshape(n)
+    timepts = np.asarray(timepts, dtype=float)
+    dt = timepts[1] - timepts[0]
+    np.testing.assert_allclose(np.diff(timepts), dt, rtol=1e-9)    # evenly spaced
+    M = np.zeros((n + 3, n + 3))
+    M[:n, :n], M[:n, n], M[:n, n + 1] = A, B, B
+    M[n + 1, n + 2], M[n + 2, n + 1] = omega, -omega
+    step = scipy.linalg.expm(M * dt)
+    z = np.empty((len(timepts), n + 3))
+    t0 = timepts[0]
+    z[0] = [*np.asarray(x0, dtype=float).reshape(n), u, amplitude * np.sin(omega * t0),
+            amplitude * np.cos(omega * t0)]
+    for k in range(1, len(timepts)):
+        z[k] = step @ z[k - 1]
+    return z[:, :n].T

@@ -2,10 +2,12 @@
 
 Independent references used here:
 
-* Newton's second law written out below and integrated with
-  ``scipy.integrate.solve_ivp``: m x'' + b x' + k x = F, J θ'' + B θ' + K θ = τ,
-  the nonlinear pendulum m L² θ'' + B θ' + m g L sin θ = τ, and two shafts
-  coupled by an ideal gear (the gear constraint, not reflected values);
+* Newton's second law written out below: m x'' + b x' + k x = F, J θ'' + B θ' +
+  K θ = τ and two shafts coupled by an ideal gear (the gear constraint, not
+  reflected values), linear, solved exactly by the matrix exponential
+  (``helpers.linear_response``); the nonlinear pendulum m L² θ'' + B θ' +
+  m g L sin θ = τ integrated with ``scipy.integrate.odeint`` (LSODA, not the
+  model's DOP853);
 * closed forms: the roots of m s² + b s + k, the mass-damper ramp
   x = (F/b)(t - (m/b)(1 - e^(-bt/m))), the free mass x = F t²/(2m), the
   damped linear free swing;
@@ -26,9 +28,9 @@ import control
 import numpy as np
 import pytest
 import sympy
-from scipy.integrate import solve_ivp
+from scipy.integrate import odeint
 
-from helpers import approx, assert_response_matches, same
+from helpers import approx, assert_response_matches, linear_response, same
 from ctrlmodels.mechanical import (
     LEVER_CLASSES,
     GearPair,
@@ -47,12 +49,12 @@ def assert_frequency_response(G, expected, rtol=1e-10):
         assert complex(G(point)) == approx(complex(expected(point)), rtol), point
 
 
-def integrate(rhs, x0, timepts, rtol=1e-12, atol=1e-15):
-    # max_step: DOP853's interpolant between long steps is less accurate than its steps
-    sol = solve_ivp(rhs, (timepts[0], timepts[-1]), x0, method="DOP853", t_eval=timepts,
-                    rtol=rtol, atol=atol, max_step=timepts[1] - timepts[0])
-    assert sol.success
-    return sol.y
+def integrate(rhs, x0, timepts, rtol=1e-12, atol=1e-14):
+    """The nonlinear laws integrated by LSODA (odeint: Adams and BDF, compiled), not by
+    the model's DOP853 [rows: the states]."""
+    y, info = odeint(rhs, x0, timepts, rtol=rtol, atol=atol, tfirst=True, full_output=True)
+    assert info["message"] == "Integration successful."
+    return y.T
 
 
 # ================================================================ mass-spring-damper
@@ -78,9 +80,11 @@ MSD_OUTPUTS = [pytest.param(case.values[0], out, form, id=f"{case.id}-{out}")
                for case in MSD_CASES for out, form in MSD_FORMS.items()]
 
 
-def msd_ode(timepts, m, b, k, force=lambda t: 1.0, x0=0.0, v0=0.0):
-    # m x'' + b x' + k x = F(t), state (x, v)
-    y = integrate(lambda t, z: [z[1], (force(t) - b * z[1] - k * z[0]) / m], [x0, v0], timepts)
+def msd_ode(timepts, m, b, k, force=1.0, x0=0.0, v0=0.0, amplitude=0.0, omega=0.0):
+    # m x'' + b x' + k x = F(t) = force + amplitude sin(omega t), state (x, v), solved
+    # exactly (helpers.linear_response)
+    y = linear_response([[0.0, 1.0], [-k / m, -b / m]], [0.0, 1 / m], [x0, v0], timepts,
+                        force, amplitude, omega)
     return {"x": y[0], "v": y[1], "f_b": b * y[1], "f_k": k * y[0]}
 
 
@@ -220,7 +224,7 @@ def test_msd_step_response_of_ss_matches_newtons_law(values):
 @pytest.mark.parametrize("values", MSD_CASES)
 def test_msd_initial_response_matches_the_free_ode(values):
     timepts = np.linspace(0, msd_horizon(**values), 301)
-    expected = msd_ode(timepts, **values, force=lambda t: 0.0, x0=0.1, v0=-0.5)
+    expected = msd_ode(timepts, **values, force=0.0, x0=0.1, v0=-0.5)
     response = MassSpringDamper(**values).initial_response(timepts, x=0.1, v=-0.5)
     assert response.output_labels == ["x", "v"]
     assert_response_matches(response.outputs[0], expected["x"])
@@ -229,7 +233,7 @@ def test_msd_initial_response_matches_the_free_ode(values):
 
 def test_msd_initial_response_unnamed_state_starts_at_zero():
     timepts = np.linspace(0, msd_horizon(2.0, 4.0, 50.0), 301)
-    expected = msd_ode(timepts, 2.0, 4.0, 50.0, force=lambda t: 0.0, x0=0.0, v0=0.3)
+    expected = msd_ode(timepts, 2.0, 4.0, 50.0, force=0.0, x0=0.0, v0=0.3)
     response = MSD.initial_response(timepts, v=0.3)
     assert_response_matches(response.outputs[0], expected["x"])
 
@@ -253,8 +257,7 @@ def test_msd_forced_response_to_a_sinusoid_matches_the_ode(values):
     # python-control holds the input linear between samples: with dt = T/4000 the
     # error against the smooth sine is ~ (w dt)²/8 of its amplitude, well below 1e-6
     timepts = np.linspace(0, msd_horizon(**values), 4001)
-    force = lambda t: 2.0 * math.sin(3.0 * t)               # noqa: E731
-    expected = msd_ode(timepts, **values, force=force, x0=0.05)
+    expected = msd_ode(timepts, **values, force=0.0, amplitude=2.0, omega=3.0, x0=0.05)
     response = MassSpringDamper(**values).forced_response(
         timepts, 2.0 * np.sin(3.0 * timepts), outputs=["x", "v"], x=0.05)
     assert_response_matches(response.outputs[0], expected["x"], rtol=1e-5, atol=1e-6)
@@ -263,7 +266,7 @@ def test_msd_forced_response_to_a_sinusoid_matches_the_ode(values):
 
 def test_msd_forced_response_default_output_is_position():
     timepts = np.linspace(0, 5.0, 2001)
-    expected = msd_ode(timepts, 2.0, 4.0, 50.0, force=lambda t: 3.0)
+    expected = msd_ode(timepts, 2.0, 4.0, 50.0, force=3.0)
     response = MSD.forced_response(timepts, np.full_like(timepts, 3.0))
     assert response.output_labels == ["x"]
     assert_response_matches(response.outputs, expected["x"])
@@ -507,10 +510,10 @@ ROT_SYMBOLIC = {
 ROT = RotationalSystem(J=0.01, B=0.02, K=1.0)
 
 
-def rotational_ode(timepts, J, B, K, torque=lambda t: 1.0, theta0=0.0, omega0=0.0):
-    # J theta'' + B theta' + K theta = tau(t), state (theta, omega)
-    y = integrate(lambda t, z: [z[1], (torque(t) - B * z[1] - K * z[0]) / J], [theta0, omega0],
-                  timepts)
+def rotational_ode(timepts, J, B, K, torque=1.0, theta0=0.0, omega0=0.0):
+    # J theta'' + B theta' + K theta = tau (constant), state (theta, omega), solved exactly
+    y = linear_response([[0.0, 1.0], [-K / J, -B / J]], [0.0, 1 / J], [theta0, omega0],
+                        timepts, torque)
     return {"theta": y[0], "omega": y[1], "tau_B": B * y[1], "tau_K": K * y[0]}
 
 
@@ -596,7 +599,7 @@ def test_rotational_step_response_of_tf_matches_newtons_law(values):
 
 def test_rotational_initial_response_matches_the_free_ode():
     timepts = np.linspace(0, 3.0, 301)
-    expected = rotational_ode(timepts, 0.01, 0.02, 1.0, torque=lambda t: 0.0, theta0=0.2,
+    expected = rotational_ode(timepts, 0.01, 0.02, 1.0, torque=0.0, theta0=0.2,
                               omega0=1.0)
     response = ROT.initial_response(timepts, theta=0.2, omega=1.0)
     assert response.output_labels == ["theta", "omega"]
@@ -759,9 +762,8 @@ def test_simulate_names_its_outputs():
 def test_simulate_matches_an_independent_integration(values):
     timepts = np.linspace(0, 5.0, 501)
     response = Pendulum(**values).simulate(2.0, timepts, omega0=-1.0)
-    sol = solve_ivp(pendulum_rhs(**values), (0, 5.0), [2.0, -1.0], method="Radau",
-                    t_eval=timepts, rtol=1e-11, atol=1e-13)
-    np.testing.assert_allclose(response.outputs, sol.y, rtol=0, atol=1e-7)
+    expected = integrate(pendulum_rhs(**values), [2.0, -1.0], timepts)
+    np.testing.assert_allclose(response.outputs, expected, rtol=0, atol=1e-7)
 
 
 def test_simulate_with_a_torque_function_matches_an_independent_integration():
@@ -769,9 +771,8 @@ def test_simulate_with_a_torque_function_matches_an_independent_integration():
     torque = lambda t: 0.8 * math.sin(2.0 * t) * (t > 1.0)          # noqa: E731
     timepts = np.linspace(0, 8.0, 801)
     response = Pendulum(**values).simulate(0.3, timepts, torque=torque)
-    sol = solve_ivp(pendulum_rhs(**values, torque=torque), (0, 8.0), [0.3, 0.0], method="Radau",
-                    t_eval=timepts, rtol=1e-11, atol=1e-13)
-    np.testing.assert_allclose(response.outputs, sol.y, rtol=0, atol=1e-6)
+    expected = integrate(pendulum_rhs(**values, torque=torque), [0.3, 0.0], timepts)
+    np.testing.assert_allclose(response.outputs, expected, rtol=0, atol=1e-6)
 
 
 def test_constant_torque_settles_at_asin_tau_over_mgl():
@@ -864,11 +865,10 @@ def test_response_validity_limit_is_where_the_swing_error_crosses_tolerance():
     timepts = np.linspace(0, 5 * 2 * math.pi * math.sqrt(L / g), 5001)
 
     def error(a):
-        sol = solve_ivp(pendulum_rhs(m, L, B, g), (0, timepts[-1]), [a, 0.0], method="DOP853",
-                        t_eval=timepts, rtol=1e-11, atol=1e-13)
+        theta = integrate(pendulum_rhs(m, L, B, g), [a, 0.0], timepts)[0]
         linear = a * np.exp(-sigma * timepts) * (np.cos(wd * timepts)
                                                   + sigma / wd * np.sin(wd * timepts))
-        return np.max(np.abs(sol.y[0] - linear)) / a
+        return np.max(np.abs(theta - linear)) / a
 
     assert error(0.99 * limit) < tolerance < error(1.01 * limit)
 
@@ -977,8 +977,12 @@ def test_equivalent_system_step_matches_the_two_shaft_system():
         dw1, _tau_1 = np.linalg.solve(A, rhs_)
         return [w1, dw1]
 
+    # the right-hand side is affine in the state: its matrix is read off column by column
+    # and the system solved exactly
+    b = np.array(rhs(0.0, [0.0, 0.0]))
+    A = np.column_stack([np.array(rhs(0.0, e)) - b for e in ([1.0, 0.0], [0.0, 1.0])])
     timepts = np.linspace(0, 12.0, 601)
-    y = integrate(rhs, [0.0, 0.0], timepts)
+    y = linear_response(A, b, [0.0, 0.0], timepts)
     eq = TRAIN.equivalent_system(J_load=J_L, B_load=B_L, K_load=K_L, J_motor=J_m, B_motor=B_m)
     assert_response_matches(eq.step_response(timepts).outputs, y[0])
     assert_response_matches(eq.step_response(timepts, "omega").outputs, y[1])
