@@ -54,3 +54,17 @@ def linear_response(A, B, x0, timepts, u=1.0, amplitude=0.0, omega=0.0):
     for k in range(1, len(timepts)):
         z[k] = step @ z[k - 1]
     return z[:, :n].T
+
+
+def affine_response(rhs, x0, timepts):
+    """The exact solution of z' = rhs(t, z) for a right-hand side written out by a test
+    that is affine in the state with constant inputs, rhs = A z + b: A and b are read
+    off it column by column (and the reading checked at another state and time), then
+    solved by :func:`linear_response` [rows: the states]."""
+    n = len(x0)
+    b = np.asarray(rhs(0.0, np.zeros(n)), dtype=float)
+    A = np.column_stack([np.asarray(rhs(0.0, e), dtype=float) - b for e in np.eye(n)])
+    probe = np.linspace(0.3, 1.7, n)
+    np.testing.assert_allclose(rhs(0.7, probe), A @ probe + b, rtol=1e-12,
+                               atol=1e-12 * np.max(np.abs(A @ probe + b)))
+    return linear_response(A, b, x0, timepts)

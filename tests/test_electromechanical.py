@@ -2,9 +2,10 @@
 
 Independent references used here:
 
-* the armature circuit and the rotor written out below and integrated with
-  ``scipy.integrate.solve_ivp``: La i' = v_a - Ra i - Ke ω, J ω' = Kt i - B ω - τ_L,
-  θ' = ω; the field circuit Lf i_f' = v_f - Rf i_f with J ω' = Kf i_f - B ω;
+* the armature circuit and the rotor written out below and solved exactly by the
+  matrix exponential (``helpers.affine_response``): La i' = v_a - Ra i - Ke ω,
+  J ω' = Kt i - B ω - τ_L, θ' = ω; the field circuit Lf i_f' = v_f - Rf i_f with
+  J ω' = Kf i_f - B ω;
 * the motor-driven mass as two shafts, an ideal gear and a rack and pinion, with
   the kinematic constraint x' = r ω/N (not the reflected inertia the code uses):
   J_m ω' = Kt i - B_m ω - τ_1, N τ_1 = r F, m x'' = F - b x';
@@ -31,9 +32,9 @@ import numpy as np
 import pint
 import pytest
 import sympy
-from scipy.integrate import cumulative_simpson, solve_ivp
+from scipy.integrate import cumulative_simpson
 
-from helpers import approx, assert_response_matches, same
+from helpers import affine_response, approx, assert_response_matches, same
 from ctrlmodels.electromechanical import (
     FAIR_INDUCTANCE_RATIO,
     DCMotor,
@@ -63,13 +64,10 @@ def assert_ss_frequency_response(G, expected, rtol=1e-9):
         assert complex(G(point)) == pytest.approx(value, rel=rtol, abs=1e-12 * scale), point
 
 
-def integrate(rhs, x0, timepts, rtol=1e-12, atol=1e-15, steps_per_sample=1):
-    # max_step: DOP853's interpolant between long steps is less accurate than its steps
-    sol = solve_ivp(rhs, (timepts[0], timepts[-1]), x0, method="DOP853", t_eval=timepts,
-                    rtol=rtol, atol=atol,
-                    max_step=steps_per_sample * (timepts[1] - timepts[0]))
-    assert sol.success
-    return sol.y
+def integrate(rhs, x0, timepts):
+    """The laws written out here are linear with constant inputs: solved exactly by the
+    matrix exponential (helpers.affine_response) [rows: the states]."""
+    return affine_response(rhs, x0, timepts)
 
 
 def quadratic_roots(a2, a1, a0):
@@ -143,14 +141,13 @@ def chapter_tau_m(Ra, Kt, Ke, J, B, **_):
     return J * Ra / (Ra * B + Kt * Ke)
 
 
-def armature_ode(timepts, Ra, La, Kt, Ke, J, B, v_a=1.0, tau_L=0.0, i0=0.0, omega0=0.0,
-                 steps_per_sample=1):
+def armature_ode(timepts, Ra, La, Kt, Ke, J, B, v_a=1.0, tau_L=0.0, i0=0.0, omega0=0.0):
     # KVL: La i' = v_a - Ra i - Ke ω; Newton: J ω' = Kt i - B ω - τ_L; θ' = ω
     def rhs(t, z):
         i, w, _ = z
         return [(v_a - Ra * i - Ke * w) / La, (Kt * i - B * w - tau_L) / J, w]
 
-    i, w, theta = integrate(rhs, [i0, omega0, 0.0], timepts, steps_per_sample=steps_per_sample)
+    i, w, theta = integrate(rhs, [i0, omega0, 0.0], timepts)
     return {"i_a": i, "omega": w, "theta": theta, "e_b": Ke * w, "tau_m": Kt * i}
 
 
@@ -469,7 +466,7 @@ def test_stored_energy_is_the_integral_of_the_net_power(values, tau_L):
     v = SimpleNamespace(**values)
     span = min(motor_horizon(values), 3 * chapter_tau_m(**values))
     timepts = np.linspace(0, span, max(2001, int(20 * span * v.Ra / v.La)))
-    y = armature_ode(timepts, **values, v_a=V_STEP, tau_L=tau_L, steps_per_sample=20)
+    y = armature_ode(timepts, **values, v_a=V_STEP, tau_L=tau_L)
     i, w = y["i_a"], y["omega"]
     stored = v.La * i**2 / 2 + v.J * w**2 / 2
     net = V_STEP * i - v.Ra * i**2 - v.B * w**2 - tau_L * w
@@ -523,12 +520,10 @@ def dense_step_error(values):
     v = SimpleNamespace(**values)
     span = 10 * max(chapter_tau_m(**values), 1 / slowest_rate(armature_roots(**values)))
     timepts = np.linspace(0, span, 40001)
-    opts = dict(method="DOP853", t_eval=timepts, rtol=1e-11, atol=1e-14)
-    full = solve_ivp(lambda t, z: [(1 - v.Ra * z[0] - v.Ke * z[1]) / v.La,
-                                   (v.Kt * z[0] - v.B * z[1]) / v.J], (0, span), [0.0, 0.0],
-                     **opts).y[1]
-    simple = solve_ivp(lambda t, z: [(v.Kt * (1 - v.Ke * z[0]) / v.Ra - v.B * z[0]) / v.J],
-                       (0, span), [0.0], **opts).y[0]
+    full = integrate(lambda t, z: [(1 - v.Ra * z[0] - v.Ke * z[1]) / v.La,
+                                   (v.Kt * z[0] - v.B * z[1]) / v.J], [0.0, 0.0], timepts)[1]
+    simple = integrate(lambda t, z: [(v.Kt * (1 - v.Ke * z[0]) / v.Ra - v.B * z[0]) / v.J],
+                       [0.0], timepts)[0]
     return np.max(np.abs(full - simple)) / chapter_K_m(**values)
 
 
