@@ -4,7 +4,7 @@ Independent references used here:
 
 * the circuit laws written out below: KCL at the top node of the parallel
   RC and RLC circuits, i_s = v/R + i_L + C dv/dt with L di_L/dt = v and the
-  flux linkage λ = L i_L, integrated with ``scipy.integrate.solve_ivp``, and
+  flux linkage λ = L i_L, solved exactly (``helpers.affine_response``), and
   their transfer functions by hand, V/I = R/(RCs + 1) and
   Λ/I = 1/(Cs² + s/R + 1/L); the series RLC charge q = C v_C, so
   Q/V = 1/(Ls² + Rs + 1/C);
@@ -13,7 +13,7 @@ Independent references used here:
   m ↔ C, b ↔ 1/R, k ↔ 1/L; and the fluid and thermal tables (tank A ↔ C,
   temperature ↔ voltage, heat flow ↔ current);
 * the chapter's energy-storage/dissipation table;
-* Newton's law m x'' + b x' + k x = F integrated with ``solve_ivp``, which
+* Newton's law m x'' + b x' + k x = F solved the same way, which
   both analogies must reproduce ("Which Analogy to Use?": both are valid);
 * property tests (hypothesis): for random parameters over six decades, a
   model and its analog have equal transfer functions between corresponding
@@ -30,9 +30,8 @@ import pytest
 import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from scipy.integrate import solve_ivp
 
-from helpers import approx, assert_response_matches, same
+from helpers import affine_response, approx, assert_response_matches, same
 from ctrlmodels.analogies import (
     ANALOGIES,
     CORRESPONDENCES,
@@ -58,11 +57,10 @@ def assert_frequency_response(G, expected, rtol=1e-10):
 
 
 def integrate(rhs, x0, timepts, outputs):
-    # max_step: DOP853's interpolant between long steps is less accurate than its steps
-    sol = solve_ivp(rhs, (timepts[0], timepts[-1]), x0, method="DOP853", t_eval=timepts,
-                    rtol=1e-12, atol=1e-15, max_step=timepts[1] - timepts[0])
-    assert sol.success
-    return {name: f(sol.y) for name, f in outputs.items()}
+    # the laws written out here are linear with constant inputs: solved exactly by the
+    # matrix exponential (helpers.affine_response)
+    y = affine_response(rhs, x0, timepts)
+    return {name: f(y) for name, f in outputs.items()}
 
 
 s = sympy.Symbol("s")

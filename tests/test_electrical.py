@@ -1,8 +1,8 @@
 """Electrical models: numbers from the chapter, hand closed forms, integrated ODEs.
 
-Step responses are checked against ``scipy.integrate.solve_ivp`` of the
-circuit equations written out below (KVL with the element laws), which
-shares nothing with the package's sympy derivation.
+Step responses are checked against the exact solution (the matrix exponential,
+``helpers.affine_response``) of the circuit equations written out below (KVL with
+the element laws), which shares nothing with the package's sympy derivation.
 """
 
 from __future__ import annotations
@@ -14,9 +14,8 @@ import control
 import numpy as np
 import pint
 import pytest
-from scipy.integrate import solve_ivp
 
-from helpers import approx
+from helpers import affine_response, approx
 from ctrlmodels.electrical import (
     ActiveLowPass,
     Differentiator,
@@ -175,11 +174,10 @@ def test_unknown_output_is_refused(cls):
 
 
 def integrate(rhs, x0, timepts, outputs):
-    # max_step: DOP853's interpolant between long steps is less accurate than its steps
-    sol = solve_ivp(rhs, (timepts[0], timepts[-1]), x0, method="DOP853", t_eval=timepts,
-                    rtol=1e-12, atol=1e-15, max_step=timepts[1] - timepts[0])
-    assert sol.success
-    return {name: f(sol.y) for name, f in outputs.items()}
+    # the laws written out here are linear with constant inputs: solved exactly by the
+    # matrix exponential (helpers.affine_response)
+    y = affine_response(rhs, x0, timepts)
+    return {name: f(y) for name, f in outputs.items()}
 
 
 def rc_ode(timepts, R, C, v_in=1.0):
