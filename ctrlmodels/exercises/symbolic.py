@@ -142,9 +142,14 @@ def _same(a, b) -> bool:
     difference = a - b
     if difference == 0:
         return True
+    if difference.has(sympy.oo, -sympy.oo, sympy.zoo, sympy.nan):
+        return False        # an infinity (typed inf, 1e999) equals no finite expression
     try:
-        if sympy.cancel(sympy.together(difference)) == 0:
+        cancelled = sympy.cancel(sympy.together(difference))
+        if cancelled == 0:
             return True
+        if cancelled.is_rational_function():
+            return False    # cancelled to lowest terms and not 0: never 0 (simplify is slow)
         return sympy.simplify(difference) == 0
     except Exception:       # sympy gives up on some odd inputs
         return False
