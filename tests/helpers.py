@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+import scipy.linalg
 import sympy
 
 
@@ -17,8 +18,56 @@ def assert_response_matches(actual, expected, rtol=1e-6, atol=1e-9):
 
 
 def same(expected, actual) -> bool:
-    """Two sympy expressions are equal."""
-    return sympy.simplify(expected - actual) == 0
+    """Two sympy expressions are equal.
+
+    Their difference brought over one denominator and cancelled is 0 exactly when two
+    rational functions are equal (a proof, and several times quicker than simplify);
+    simplify is the fall-back for whatever that leaves (roots, exponentials)."""
+    difference = expected - actual
+    return sympy.cancel(sympy.together(difference)) == 0 or sympy.simplify(difference) == 0
+
+
+def linear_response(A, B, x0, timepts, u=1.0, amplitude=0.0, omega=0.0):
+    """The exact solution of x' = A x + B u(t), x(t0) = x0, on evenly spaced ``timepts``,
+    for the input u(t) = u + amplitude sin(omega t) (rows: the states).
+
+    A reference for the models' responses computed from the differential equation the
+    test writes out, not from the model: the input is made by three more states (the
+    constant, and a harmonic oscillator for the sine), so the whole z = (x, u,
+    amplitude sin(omega t), amplitude cos(omega t)) obeys z' = M z, and each sample is
+    the previous one times the matrix exponential expm(M dt), exact to rounding (where
+    a tight-tolerance ODE integration costs seconds)."""
+    A = np.atleast_2d(np.asarray(A, dtype=float))
+    n = A.shape[0]
+    B = np.asarray(B, dtype=float).reshape(n)
+    timepts = np.asarray(timepts, dtype=float)
+    dt = timepts[1] - timepts[0]
+    np.testing.assert_allclose(np.diff(timepts), dt, rtol=1e-9)    # evenly spaced
+    M = np.zeros((n + 3, n + 3))
+    M[:n, :n], M[:n, n], M[:n, n + 1] = A, B, B
+    M[n + 1, n + 2], M[n + 2, n + 1] = omega, -omega
+    step = scipy.linalg.expm(M * dt)
+    z = np.empty((len(timepts), n + 3))
+    t0 = timepts[0]
+    z[0] = [*np.asarray(x0, dtype=float).reshape(n), u, amplitude * np.sin(omega * t0),
+            amplitude * np.cos(omega * t0)]
+    for k in range(1, len(timepts)):
+        z[k] = step @ z[k - 1]
+    return z[:, :n].T
+
+
+def affine_response(rhs, x0, timepts):
+    """The exact solution of z' = rhs(t, z) for a right-hand side written out by a test
+    that is affine in the state with constant inputs, rhs = A z + b: A and b are read
+    off it column by column (and the reading checked at another state and time), then
+    solved by :func:`linear_response` [rows: the states]."""
+    n = len(x0)
+    b = np.asarray(rhs(0.0, np.zeros(n)), dtype=float)
+    A = np.column_stack([np.asarray(rhs(0.0, e), dtype=float) - b for e in np.eye(n)])
+    probe = np.linspace(0.3, 1.7, n)
+    np.testing.assert_allclose(rhs(0.7, probe), A @ probe + b, rtol=1e-12,
+                               atol=1e-12 * np.max(np.abs(A @ probe + b)))
+    return linear_response(A, b, x0, timepts)
 
 
 def run_node(source: str, payload) -> object:
