@@ -1,5 +1,6 @@
 """The test run: one folder of solved derivations for all of it, and the distribution of
-tests over cores (pytest-xdist, ``--dist loadgroup``, as run.py runs it).
+tests over cores (pytest-xdist, ``--dist loadgroup``, as run.py runs it), and what
+``--quick`` leaves uncollected.
 
 Every process of the run (xdist workers, nbval's kernels,
 the subprocesses tests start) inherits $CTRLMODELS_DERIVATION_CACHE, a private folder
@@ -59,3 +60,15 @@ def pytest_configure(config):
         config.add_cleanup(lambda: shutil.rmtree(folder, ignore_errors=True))
     os.environ[CACHE_VARIABLE] = str(folder)
     config.add_cleanup(lambda: os.environ.pop(CACHE_VARIABLE, None))
+
+
+WHOLE_MODULE_INTEGRATION = "pytestmark = pytest.mark.integration"
+
+
+def pytest_ignore_collect(collection_path, config):
+    """Under ``-m "not integration"`` (run.py test --quick) a test module marked
+    integration as a whole is not even imported: importing nbformat alone takes 5 s."""
+    if (config.getoption("markexpr") == "not integration" and collection_path.suffix == ".py"
+            and collection_path.name.startswith("test_")):
+        return WHOLE_MODULE_INTEGRATION in collection_path.read_text() or None
+    return None

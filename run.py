@@ -42,10 +42,12 @@ LOCK_OPTIONS = ["--universal", "--python-version", "3.11", "--fork-strategy", "f
 # pytest over every core; conftest.py says which tests stay together on one worker
 PYTEST = ["-m", "pytest", "--numprocesses", "auto", "--dist", "loadgroup",
           "--no-loadscope-reorder"]   # in collection order: the browser tests first
+# nbval over every notebook (not with --quick: its plugin alone imports for 5 s)
+NBVAL = ["--nbval", "--nbval-current-env", "--nbval-sanitize-with", "tests/sanitize.cfg"]
 # --quick: no notebooks, no browser, nothing that starts a kernel (over these paths unless
 # the caller names some: pytest does not --ignore its testpaths themselves)
 QUICK_PATHS = ["tests", "ctrlmodels"]
-QUICK = ["--ignore", "tests/browser", "-m", "not integration"]
+QUICK = ["--ignore", "tests/browser", "-m", "not integration", "-p", "no:nbval"]
 
 
 def venv_python() -> Path:
@@ -122,7 +124,7 @@ def main(argv: list[str]) -> int:
                 *([] if any(a.startswith(("--notebook-dir", "--ServerApp.root_dir"))
                             for a in extra) else ["--notebook-dir", str(ROOT / "notebooks")]),
                 *(["--allow-root"] if hasattr(os, "geteuid") and os.geteuid() == 0 else [])],
-        "test": [*PYTEST, *(_quick(extra) if "--quick" in extra else [])],
+        "test": [*PYTEST, *(_quick(extra) if "--quick" in extra else NBVAL)],
         "execute": [str(ROOT / "tools" / "execute_notebooks.py")],
         "book": [str(ROOT / "tools" / "build_book.py")],
         "bench": [str(ROOT / "benchmarks" / "run_all.py")],
