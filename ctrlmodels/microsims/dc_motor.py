@@ -1,36 +1,46 @@
 """Microsim: DC Motor Model Visualization.
 
-* the model, :class:`ctrlmodels.DCMotor` (and its :meth:`~ctrlmodels.DCMotor.simplified` form);
+Three layers, each testable without a browser:
+
+* the model, :class:`ctrlmodels.DCMotor` (and its :meth:`~ctrlmodels.DCMotor.simplified`
+  form, La neglected);
 * :func:`motor_response`, parameters and scenario in, signals and readouts out;
-* :class:`DCMotorSimulator`, sliders, a La toggle, step buttons and a Play control over
-  one figure: the armature circuit with its current, the turning rotor and load, and
-  plots of current, speed, voltage and torque.
+* :class:`DCMotorSimulator`, the widget the browser draws (``js/dc_motor.js``): the
+  armature circuit with live values and the current's arrow, the rotor turning by
+  the model's angle, plots of current, speed, voltage and torque over the whole
+  response and of the current over its first electrical time constants.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import math
+import re
+import types
 
-import ipywidgets as widgets
 import numpy as np
+import scipy.linalg
+import traitlets
 from matplotlib.figure import Figure
-from matplotlib.patches import Circle, FancyArrow, Rectangle
-from scipy.integrate import cumulative_trapezoid
+from sympy.printing.jscode import jscode
 
-from .. import analysis
-from ..electromechanical import DCMotor
-from ._view import (Blitter, MicrosimView, float_slider, html_table, keep_or_rescale,
-                    kernel_free_animation, new_figure, nice_ceiling, plot_first, side_by_side,
-                    static_panel, time_unit)
+from ..derivation import parameter_symbols
+from ..electromechanical import FAIR_INDUCTANCE_RATIO, DCMotor, SimplifiedDCMotor
+from ._browser import Microsim, Parameter
+from ._codegen import _function, constants, state_space_js, transfer_function_js
+from ._view import eng, new_figure, nice_ceiling, time_unit
 
 DEFAULTS = {"V": 12.0, "J": 0.01, "Ra": 1.0, "Kt": 0.05}
 RANGES = {"V": (0.0, 24.0), "J": (0.001, 0.1), "Ra": (0.5, 5.0), "Kt": (0.01, 0.1)}
+STEPS = {"V": 0.5, "J": 0.001, "Ra": 0.05, "Kt": 0.001}       # the sliders' steps (SI)
 LA = 5e-3            # armature inductance [H] when included
 B = 1e-3             # viscous friction [N·m·s/rad]
 LOAD_TORQUE = 0.1    # load-torque step [N·m]
-FRAMES = 121
 SCENARIOS = ("voltage", "load")
+OUTPUTS = ("i_a", "omega", "theta", "e_b", "tau_m")
+POINTS = 801         # samples of the whole response
+ZOOM_POINTS = 401    # samples of the current over the electrical time scale
+ZOOM_TAU_E = 20      # the zoomed plot spans (at least) this many tau_e = La/Ra
+PLAYBACK_RATE = 0.1  # model seconds per on-screen second while playing ("1/10 of real time")
 
 
 def motor(V: float, J: float, Ra: float, Kt: float) -> DCMotor:
@@ -38,348 +48,323 @@ def motor(V: float, J: float, Ra: float, Kt: float) -> DCMotor:
     return DCMotor(Ra=Ra, La=LA, Kt=Kt, Ke=Kt, J=J, B=B)
 
 
+def _discretize(A, Bm, h):
+    """Phi, Gamma of x[k+1] = Phi x[k] + Gamma u over a step h [s] (u held): scipy's expm."""
+    n, m = Bm.shape
+    M = np.zeros((n + m, n + m))
+    M[:n, :n], M[:n, n:] = A * h, Bm * h
+    E = scipy.linalg.expm(M)
+    return E[:n, :n], E[:n, n:]
+
+
 @dataclasses.dataclass(frozen=True)
 class MotorResponse:
-    """Signals of the motor after the voltage step (and the load step, if any)."""
+    """The motor from rest: a V-volt step at t = 0, with ``scenario="load"`` a
+    LOAD_TORQUE step at ``load_time`` too; exact for inputs held between samples."""
 
     model: DCMotor
+    plant: DCMotor | SimplifiedDCMotor   # the model simulated (La included or not)
+    ss: object                 # its state space (control.StateSpace), OUTPUTS
     include_La: bool
     scenario: str
-    timepts: np.ndarray        # [s]
+    timepts: np.ndarray        # [s], k·span/(points - 1)
     v_a: np.ndarray            # [V]
     tau_L: np.ndarray          # [N·m]
-    i_a: np.ndarray            # [A]
-    omega: np.ndarray          # [rad/s]
-    theta: np.ndarray          # [rad]
+    states: np.ndarray         # the plant's states at timepts, one row each
+    outputs: dict              # OUTPUTS -> arrays at timepts (SI units)
     span: float                # [s]
-    load_time: float | None    # [s]
+    load_time: float | None    # [s], a sample time
+    zoom_timepts: np.ndarray   # [s], over the first ZOOM_TAU_E·tau_e
+    zoom_i_a: np.ndarray       # [A], the current after the voltage step alone
+    zoom_span: float           # [s]
 
     @property
-    def e_b(self) -> np.ndarray:
+    def i_a(self):
+        return self.outputs["i_a"]
+
+    @property
+    def omega(self):
+        return self.outputs["omega"]
+
+    @property
+    def theta(self):
+        return self.outputs["theta"]
+
+    @property
+    def e_b(self):
         """Back-EMF [V]."""
-        return self.model.back_emf(self.omega)
+        return self.outputs["e_b"]
 
     @property
-    def torque(self) -> np.ndarray:
+    def torque(self):
         """Motor torque [N·m]."""
-        return self.model.torque(self.i_a)
+        return self.outputs["tau_m"]
 
     @property
-    def power(self) -> dict[str, np.ndarray]:
-        """Power flows [W] (see :meth:`ctrlmodels.DCMotor.power`)."""
-        return self.model.power(self.v_a, self.i_a, self.omega)
+    def tau_e(self) -> float:
+        return self.model.electrical_time_constant
+
+    @property
+    def tau_m(self) -> float:
+        return self.model.tau_m
+
+    def at(self, t: float) -> dict[str, float]:
+        """Inputs, outputs and power flows at any time ``t`` [s] in the window: one exact
+        step from the sample before it."""
+        h = self.timepts[1]
+        k = min(int(np.floor(t / h)), len(self.timepts) - 1)
+        u = np.array([self.v_a[k], self.tau_L[k]])
+        ss = self.ss
+        Phi, Gamma = _discretize(ss.A, ss.B, t - self.timepts[k])
+        x = Phi @ self.states[k] + Gamma @ u
+        y = dict(zip(OUTPUTS, ss.C @ x + ss.D @ u, strict=True))
+        power = self.model.power(u[0], y["i_a"], y["omega"])
+        return {"time": t, "v_a": u[0], "tau_L": u[1], **y,
+                "P_elec": float(power["electrical"]), "P_mech": float(power["converted"])}
+
+
+def _run(ss, inputs: np.ndarray, h: float):
+    """States and outputs at t = k·h from rest, input row k held over [t_k, t_k+1)."""
+    Phi, Gamma = _discretize(ss.A, ss.B, h)
+    x = np.zeros((len(inputs), ss.A.shape[0]))
+    for k in range(len(inputs) - 1):
+        x[k + 1] = Phi @ x[k] + Gamma @ inputs[k]
+    y = x @ ss.C.T + inputs @ ss.D.T
+    return x, dict(zip(OUTPUTS, y.T, strict=True))
+
+
+def needed_span(plant) -> float:
+    """Ten time constants of the plant's slowest stable pole [s]."""
+    return 10 / min(abs(p.real) for p in plant.poles() if p.real < 0)
 
 
 def motor_response(model: DCMotor, V: float, include_La: bool = True, scenario: str = "voltage",
-                   span: float | None = None, points: int = 801) -> MotorResponse:
+                   span: float | None = None, points: int = POINTS) -> MotorResponse:
     """Response from rest to a V-volt step at t = 0; with ``scenario="load"`` a
-    LOAD_TORQUE step follows at half the span.  Closed forms of the model's own
-    transfer functions (:func:`ctrlmodels.analysis.step_of`), superposed."""
+    LOAD_TORQUE step follows at the middle sample.  By default the span is ten time
+    constants of the slowest pole, rounded up (a view passes the span it keeps).
+
+    The state space is the laws' own (``plant.ss()``), stepped exactly by the matrix
+    exponential; the zoomed current covers the first ZOOM_TAU_E·La/Ra of the step.
+    """
     if scenario not in SCENARIOS:
         raise ValueError(f"scenario must be one of {', '.join(SCENARIOS)}, got {scenario!r}")
     plant = model if include_La else model.simplified()
-    if span is None:
-        span = nice_ceiling(10 / min(abs(p.real) for p in plant.poles() if p.real < 0))
-    timepts = np.linspace(0.0, span, points)
-    load_time = span / 2 if scenario == "load" else None
-    signals = {}
-    for name in ("i_a", "omega"):
-        signals[name] = V * analysis.step_of(*plant.coefficients(name, "v_a"), timepts)
-        if load_time is not None:
-            after = np.clip(timepts - load_time, 0, None)
-            signals[name] += LOAD_TORQUE * np.where(
-                timepts >= load_time,
-                analysis.step_of(*plant.coefficients(name, "tau_L"), after), 0.0)
-    tau_L = np.where(timepts >= load_time, LOAD_TORQUE, 0.0) if load_time else \
-        np.zeros_like(timepts)
-    theta = cumulative_trapezoid(signals["omega"], timepts, initial=0.0)
-    return MotorResponse(model=model, include_La=include_La, scenario=scenario,
-                         timepts=timepts, v_a=np.full_like(timepts, V), tau_L=tau_L,
-                         i_a=signals["i_a"], omega=signals["omega"], theta=theta, span=span,
-                         load_time=load_time)
+    span = nice_ceiling(needed_span(plant)) if span is None else span
+    h = span / (points - 1)
+    timepts = np.arange(points) * h
+    load_index = (points - 1) // 2 if scenario == "load" else None
+    tau_L = np.zeros(points)
+    if load_index is not None:
+        tau_L[load_index:] = LOAD_TORQUE
+    v_a = np.full(points, float(V))
+    ss = plant.ss(OUTPUTS)
+    states, outputs = _run(ss, np.column_stack([v_a, tau_L]), h)
+    zoom_span = nice_ceiling(ZOOM_TAU_E * model.electrical_time_constant)
+    zoom_h = zoom_span / (ZOOM_POINTS - 1)
+    step = np.column_stack([np.full(ZOOM_POINTS, float(V)), np.zeros(ZOOM_POINTS)])
+    _, zoom = _run(ss, step, zoom_h)
+    return MotorResponse(model=model, plant=plant, ss=ss, include_La=include_La, scenario=scenario,
+                         timepts=timepts, v_a=v_a, tau_L=tau_L, states=states, outputs=outputs,
+                         span=span, load_time=None if load_index is None else timepts[load_index],
+                         zoom_timepts=np.arange(ZOOM_POINTS) * zoom_h, zoom_i_a=zoom["i_a"],
+                         zoom_span=zoom_span)
 
 
-class MotorDrawing:
-    """Armature circuit (source, Ra, La, back-EMF) and rotor with load disk and damper.
-
-    ``place(angle, current)`` turns the shaft indicator to ``angle`` [rad] and
-    sizes the current arrow by ``current`` in [-1, 1] (a fraction of the largest).
-    """
-
-    def __init__(self, ax, include_La: bool = True):
-        self.ax = ax
-        ax.set_xlim(-0.3, 10.3)
-        ax.set_ylim(-0.6, 3.6)
-        ax.set_aspect("equal")
-        ax.set_axis_off()
-        k = {"color": "k", "lw": 1.4}
-        ax.plot([0.5, 0.5, 4.5, 4.5, 0.5, 0.5], [1.9, 3.0, 3.0, 0.0, 0.0, 1.1], **k)   # loop
-        ax.add_patch(Circle((0.5, 1.5), 0.4, fill=False, **k))                       # source
-        ax.text(0.5, 1.5, "+\n−", ha="center", va="center", fontsize=8)
-        ax.text(-0.1, 1.5, "$v_a$", ha="right", va="center", fontsize=10)
-        zig = np.linspace(1.3, 2.5, 9)
-        ax.add_patch(Rectangle((1.3, 2.95), 1.2, 0.1, fc="w", ec="w", zorder=1))
-        ax.plot(np.r_[1.1, zig, 2.7], np.r_[3.0, 3.0 + 0.15 * np.array(
-            [0, 1, -1, 1, -1, 1, -1, 1, 0]), 3.0], zorder=2, **k)                      # Ra
-        ax.text(1.9, 3.3, "$R_a$", ha="center", fontsize=10)
-        coil_x = 3.0 + 0.3 * np.arange(4)
-        self.inductor = [ax.add_patch(Rectangle((x, 2.95), 0.3, 0.1, fc="w", ec="w", zorder=1))
-                         for x in coil_x]
-        theta = np.linspace(0, np.pi, 20)
-        self.coils = [ax.plot(x + 0.15 - 0.15 * np.cos(theta), 3.0 + 0.18 * np.sin(theta),
-                              zorder=2, **k)[0] for x in coil_x]
-        self.la_label = ax.text(3.6, 3.35, "$L_a$", ha="center", fontsize=10)
-        ax.add_patch(Circle((4.5, 1.5), 0.4, fill=False, **k))                       # back-EMF
-        ax.add_patch(Rectangle((4.08, 1.1), 0.84, 0.8, fc="w", ec="none", zorder=1))
-        ax.add_patch(Circle((4.5, 1.5), 0.4, fill=False, zorder=2, **k))
-        ax.text(4.5, 1.5, "+\n−", ha="center", va="center", fontsize=8, zorder=3)
-        ax.text(3.95, 1.5, "$e_b = K_e\\omega$", ha="right", va="center", fontsize=9)
-        self.current = ax.add_patch(FancyArrow(1.0, 0.0, 1.0, 0, width=0.08, head_width=0.3,
-                                               head_length=0.25, color="#d62728", zorder=4))
-        ax.text(2.2, -0.45, "armature current $i_a$", ha="center", fontsize=8, color="#d62728")
-        ax.plot([4.9, 6.3], [1.5, 1.5], color="0.3", lw=4)                            # shaft
-        ax.add_patch(Rectangle((5.4, 1.0), 0.9, 1.0, fc="0.85", ec="k", lw=1.2))     # motor
-        ax.text(5.85, 1.5, "M", ha="center", va="center", fontsize=11)
-        ax.plot([6.3, 7.2], [1.5, 1.5], color="0.3", lw=4)
-        ax.add_patch(Circle((8.2, 1.5), 1.0, fc="#c6dbef", ec="k", lw=1.4))         # load J
-        ax.text(8.2, 2.75, "load $J$", ha="center", fontsize=9)
-        ax.plot([9.2, 9.9, 9.9], [1.5, 1.5, 0.2], **k)                                # damper
-        ax.add_patch(Rectangle((9.7, 0.45), 0.4, 0.6, fill=False, **k))
-        ax.text(10.2, 0.75, "$B$", fontsize=9, va="center")
-        self.indicator, = ax.plot([8.2, 8.2], [1.5, 2.4], color="#08306b", lw=3,
-                                  solid_capstyle="round")
-        self.artists = [self.current, self.indicator]
-        self.show_inductance(include_La)
-        self.place(0.0, 0.0)
-
-    def show_inductance(self, include: bool) -> None:
-        """Draw La as a coil, or as a plain wire (neglected)."""
-        for coil in self.coils:
-            coil.set_visible(include)
-        for cover in self.inductor:
-            cover.set_visible(include)
-        self.la_label.set_text("$L_a$" if include else "$L_a$ neglected")
-
-    def place(self, angle: float, current: float) -> None:
-        self.indicator.set_data([8.2, 8.2 + 0.9 * math.sin(angle)],
-                                [1.5, 1.5 + 0.9 * math.cos(angle)])
-        length = 2.4 * current
-        self.current.set_data(x=2.5 - length / 2, y=0.0, dx=length, dy=0.0)
-        self.current.set_visible(abs(current) > 1e-3)
+def _electrical_time_constant_js() -> str:
+    """DCMotor.electrical_time_constant printed for the browser: the property evaluated
+    on the parameters' symbols."""
+    symbols = types.SimpleNamespace(**parameter_symbols(DCMotor))
+    return _function(DCMotor, jscode(DCMotor.electrical_time_constant.fget(symbols)))
 
 
-class DCMotorSimulator(MicrosimView):
+class DCMotorSimulator(Microsim):
     """DC Motor Model Visualization: voltage, inertia, resistance and torque constant
-    on sliders; La on a toggle; voltage and load-torque steps; a Play control.
+    on sliders; La included or neglected; voltage and load-torque steps; Play.
 
-    ``update(V=..., J=..., Ra=..., Kt=...)`` moves sliders from code,
-    ``apply("voltage")`` / ``apply("load")`` presses a button,
-    ``set_inductance(False)`` flips the toggle, ``show_frame(i)`` shows frame i;
-    ``readouts`` holds the numbers shown for the current frame.
+    Parameters
+    ----------
+    V : float
+        Armature voltage step [V], 0 to 24.
+    J : float
+        Load inertia [kg·m²], 0.001 to 0.1.
+    Ra : float
+        Armature resistance [Ω], 0.5 to 5.
+    Kt : float
+        Torque constant [N·m/A], 0.01 to 0.1 (Ke = Kt; La = 5 mH, B = 1e-3 N·m·s/rad).
+
+    The browser draws it (``js/dc_motor.js``).  ``update(V=..., ...)`` sets the
+    parameters from code, ``include_La`` switches the inductance, ``apply("voltage")``
+    / ``apply("load")`` chooses the scenario; ``readouts`` holds the numbers shown at
+    the end of the window, ``readout_rows(t)`` the panel at time t as the page shows it.
     """
 
-    RANGES = RANGES
-    READOUTS = ("readout_html",)
-    FRAMES = FRAMES
+    SCRIPT = "dc_motor.js"
+    V = Parameter(DEFAULTS["V"], *RANGES["V"], "V")
+    J = Parameter(DEFAULTS["J"], *RANGES["J"], "kg·m²")
+    Ra = Parameter(DEFAULTS["Ra"], *RANGES["Ra"], "Ω")
+    Kt = Parameter(DEFAULTS["Kt"], *RANGES["Kt"], "N·m/A")
+    include_La = traitlets.Bool(True).tag(sync=True)
+    scenario = traitlets.Unicode("voltage").tag(sync=True)
 
-    def __init__(self, **values: float):
-        values = {**DEFAULTS, **values}
-        for name, value in values.items():
-            self.check_range(name, value)
-        self.sliders = {
-            "V": float_slider("V_a [V]", values["V"], *RANGES["V"], 0.5),
-            "J": float_slider("J [kg·m²]", values["J"], *RANGES["J"], 0.001, ".3f"),
-            "Ra": float_slider("R_a [Ω]", values["Ra"], *RANGES["Ra"], 0.05),
-            "Kt": float_slider("K_t [N·m/A]", values["Kt"], *RANGES["Kt"], 0.001, ".3f"),
-        }
-        self.la_toggle = widgets.ToggleButton(value=True, description="include L_a",
-                                              tooltip="include or neglect the armature inductance")
-        self.voltage_button = widgets.Button(description="Step voltage", icon="bolt")
-        self.load_button = widgets.Button(description="Load-torque step", icon="weight-hanging")
-        self._make_player()
-        self.readout_html = widgets.HTML()
-        self.scenario = "voltage"
-        self.frame = FRAMES - 1
-        self._limits = {}
-        self._build_figure()
-        self._render()
-        self._watch_sliders()
-        self.la_toggle.observe(lambda change: self.set_inductance(change["new"]), names="value")
-        self.voltage_button.on_click(lambda _: self.apply("voltage"))
-        self.load_button.on_click(lambda _: self.apply("load"))
+    def __init__(self, include_La: bool = True, scenario: str = "voltage", **values):
+        _check_scenario(scenario)
+        super().__init__(**values)
+        self.include_La, self.scenario = bool(include_La), scenario
 
-    # ------------------------------------------------------------------ figure
-    def _build_figure(self):
-        fig = self.fig = new_figure((7.6, 4.6))
-        self.drawing = MotorDrawing(fig.add_axes((0.02, 0.6, 0.96, 0.39)))
-        grid = [(0.08, 0.36), (0.58, 0.36), (0.08, 0.09), (0.58, 0.09)]
-        labels = [("i_a", "current $i_a$ [A]"), ("omega", "speed $\\omega$ [rad/s]"),
-                  ("v_a", "voltage $v_a$ [V]"), ("torque", "torque [N·m]")]
-        self.axes, self.lines, self.cursors, self.dots = {}, {}, [], []
-        for (x, y), (name, label) in zip(grid, labels, strict=True):
-            ax = self.axes[name] = fig.add_axes((x, y, 0.4, 0.18))
-            ax.set_title(label, fontsize=8, loc="left", pad=2)
-            ax.tick_params(labelsize=7)
-            ax.grid(alpha=0.3)
-            ax.axhline(0, color="0.5", lw=0.7)
-            self.lines[name], = ax.plot([], [], lw=1.8)
-            self.cursors.append(ax.axvline(0, color="k", lw=0.8))
-            self.dots.append(ax.plot([], [], "o", ms=4, color="k")[0])
-        self.lines["tau_L"], = self.axes["torque"].plot([], [], "--", lw=1.4, color="0.3",
-                                                         label="load $\\tau_L$")
-        self.axes["torque"].legend(fontsize=7, loc="best")
-        for name in ("i_a", "omega"):
-            self.axes[name].tick_params(labelbottom=False)
-            self.axes[name].sharex(self.axes["v_a"])
-        self.blitter = Blitter(fig, self.lines.values(),
-                               fast=[*self.drawing.artists, *self.cursors, *self.dots])
+    @traitlets.validate("scenario")
+    def _valid_scenario(self, proposal):
+        return _check_scenario(proposal["value"])
 
-    # ------------------------------------------------------------------ controls
-    def set_inductance(self, include: bool) -> None:
-        """Include (True) or neglect (False) the armature inductance."""
-        self.la_toggle.value = bool(include)
-        self.drawing.show_inductance(self.la_toggle.value)
-        self._limits = {}
-        self._render()
+    @classmethod
+    def physics(cls) -> str:
+        return constants(
+            "PHYSICS", full=state_space_js(DCMotor, OUTPUTS),
+            simple=state_space_js(SimplifiedDCMotor, OUTPUTS),
+            fullTf=transfer_function_js(DCMotor, "v_a", "omega"),
+            simpleTf=transfer_function_js(SimplifiedDCMotor, "v_a", "omega"),
+            tauE=_electrical_time_constant_js())
+
+    def settings(self) -> dict:
+        from ..analysis import ZETA_TOLERANCE
+        return {**super().settings(), "steps": STEPS, "La": LA, "B": B,
+                "load_torque": LOAD_TORQUE, "points": POINTS, "zoom_points": ZOOM_POINTS,
+                "zoom_tau_e": ZOOM_TAU_E, "rate": PLAYBACK_RATE, "fair": FAIR_INDUCTANCE_RATIO,
+                "tolerance": ZETA_TOLERANCE,
+                "readout_labels": [label for label, _ in READOUT_LABELS]}
+
+    def state_values(self) -> dict:
+        return {**self.values(), "include_La": self.include_La, "scenario": self.scenario}
 
     def apply(self, scenario: str) -> None:
-        """Press a button: 'voltage' (step from rest) or 'load' (then a load-torque step)."""
-        self._start("scenario", scenario, SCENARIOS)
+        """Press a button: 'voltage' (the step from rest) or 'load' (then a load step)."""
+        self.scenario = scenario
 
-    def _render_values(self, values: dict[str, float]) -> None:
-        self._render(values)
+    @property
+    def model(self) -> DCMotor:
+        return motor(**self.values())
 
-    # ------------------------------------------------------------------ drawing
-    @plot_first
-    def _render(self, values: dict[str, float] | None = None) -> None:
-        """Draw the sliders' values, or ``values`` (SI units) in their place."""
-        values = values or self.slider_values()
-        model = self.model = motor(**values)
-        self._effect = model.inductance_effect(warn=False)
-        self._tau_m = model.tau_m
-        plant = model if self.la_toggle.value else model.simplified()
-        needed = 10 / min(abs(p.real) for p in plant.poles() if p.real < 0)
-        span = self._limits.get("span")
-        span = span if span and needed <= span <= 3 * needed else None
-        r = self.response_data = motor_response(model, values["V"], self.la_toggle.value,
-                                                self.scenario, span)
-        scale, unit = self._time = time_unit(r.span)
-        series = {"i_a": r.i_a, "omega": r.omega, "v_a": r.v_a, "torque": r.torque,
-                  "tau_L": r.tau_L}
-        for name, y in series.items():
-            self.lines[name].set_data(r.timepts / scale, y)
-        limits = {"span": r.span}
-        for name in ("i_a", "omega", "v_a", "torque"):
-            y = series[name] if name != "torque" else np.r_[r.torque, r.tau_L]
-            needed = 1.1 * max(np.abs(y).max(), 1e-6)
-            limits[name] = keep_or_rescale(self._limits.get(name), needed)
-        speed = np.abs(np.diff(r.theta)).max() * (len(r.timepts) - 1) / (FRAMES - 1)
-        self._angle_scale = min(1.0, (math.pi / 8) / speed) if speed > 0 else 1.0
-        rescaled = limits != self._limits
-        if rescaled:
-            self.blitter.new_axes()
-        self._limits = limits
-        self._place(self.frame)
-        if rescaled:
-            for name, ax in self.axes.items():
-                ax.set_xlim(0, r.span / scale)
-                low = -limits[name] if name in ("i_a", "omega", "torque") and (
-                    series[name].min() < 0 or name == "torque" and r.torque.min() < 0) else \
-                    -0.05 * limits[name]
-                ax.set_ylim(low, limits[name])
-            for name in ("v_a", "torque"):
-                self.axes[name].set_xlabel(f"time t [{unit}]", fontsize=8)
-            self.blitter.full_redraw()
-        else:
-            self.blitter.update()
-
-    def _place(self, frame: int) -> None:
-        r = self.response_data
-        i = self.frame_index(frame)
-        t = r.timepts[i] / self._time[0]
-        peak = np.abs(r.i_a).max()
-        self.drawing.place(self._angle_scale * r.theta[i], r.i_a[i] / peak if peak else 0.0)
-        values = (r.i_a[i], r.omega[i], r.v_a[i], r.torque[i])
-        for cursor, dot, y in zip(self.cursors, self.dots, values, strict=True):
-            cursor.set_xdata([t, t])
-            dot.set_data([t], [y])
-        self.readout_html.value = self._readout_table(i)
+    @property
+    def response_data(self) -> MotorResponse:
+        return motor_response(self.model, self.V, self.include_La, self.scenario)
 
     @property
     def readouts(self) -> dict:
-        """The numbers the panel shows at the current frame (SI units)."""
+        """The numbers the page shows at the end of the window (SI units)."""
         r = self.response_data
-        i = self.frame_index(self.frame)
-        power = r.power
-        return {"time": r.timepts[i], "v_a": r.v_a[i], "i_a": r.i_a[i], "e_b": r.e_b[i],
-                "torque": r.torque[i], "tau_L": r.tau_L[i], "omega": r.omega[i],
-                "theta": r.theta[i], "P_elec": power["electrical"][i],
-                "P_mech": power["converted"][i], "tau_e": self.model.electrical_time_constant,
-                "tau_m": self._tau_m, "include_La": r.include_La,
-                "scenario": r.scenario, "span": r.span, "La_fair": self._effect.fair,
-                "angle_scale": self._angle_scale}
+        return {**r.at(r.span), "tau_e": r.tau_e, "tau_m": r.tau_m, "span": r.span,
+                "zoom_span": r.zoom_span, "include_La": r.include_La, "scenario": r.scenario,
+                "load_time": r.load_time, "La_fair": r.tau_e / r.tau_m <= FAIR_INDUCTANCE_RATIO}
 
-    def _readout_table(self, i: int) -> str:
+    def readout_rows(self, t: float | None = None) -> list[tuple[str, str]]:
+        """The panel's rows, (label, text), as the page shows them at time t [s]
+        (the end of the window by default)."""
         r = self.response_data
-        p = r.power
-        effect = self._effect
-        slowed = "" if self._angle_scale == 1 else \
-            f" (rotor drawn {1 / self._angle_scale:.3g}× slower)"
-        rows = [
-            ("t", f"{r.timepts[i]:.4g} s"),
-            ("v<sub>a</sub>, i<sub>a</sub>, e<sub>b</sub>",
-             f"{r.v_a[i]:.3g} V, {r.i_a[i]:.4g} A, {r.e_b[i]:.4g} V"),
-            ("τ = K<sub>t</sub> i<sub>a</sub>, τ<sub>L</sub>",
-             f"{r.torque[i]:.4g} N·m, {r.tau_L[i]:.3g} N·m"),
-            ("ω, θ", f"{r.omega[i]:.4g} rad/s, {r.theta[i]:.4g} rad{slowed}"),
-            ("P<sub>elec</sub> = v<sub>a</sub>i<sub>a</sub>", f"{p['electrical'][i]:.4g} W"),
-            ("P<sub>mech</sub> = τω", f"{p['converted'][i]:.4g} W"),
-            ("τ<sub>e</sub> = L<sub>a</sub>/R<sub>a</sub>",
-             f"{1e3 * self.model.electrical_time_constant:.3g} ms"
-             + ("" if r.include_La else " (neglected)")),
-            ("τ<sub>m</sub> = JR<sub>a</sub>/(R<sub>a</sub>B + K<sub>t</sub>K<sub>e</sub>)",
-             f"{self._tau_m:.4g} s"),
-            ("neglecting L<sub>a</sub>", ("fair" if effect.fair else "<b>not fair</b>")
-             + f": τ<sub>e</sub>/τ<sub>m</sub> = {effect.ratio:.3g}, step error "
-             f"{100 * effect.step_error:.2g} %"),
-        ]
-        return html_table(rows)
-
-    # ------------------------------------------------------------------ display
-    @property
-    def widget(self) -> widgets.Widget:
-        canvas = self.blitter.widget
-        buttons = widgets.HBox([self.voltage_button, self.load_button, self.la_toggle])
-        controls = widgets.VBox([*self.sliders.values(), buttons,
-                                 widgets.HBox([self.play, self.frame_slider])])
-        return widgets.VBox([canvas, side_by_side(controls, self.readout_html)])
+        return readout_rows(r, r.span if t is None else t)
 
     def __repr__(self) -> str:
-        v = self.slider_values()
-        m = self.model
-        return (f"DC Motor Model Visualization: V_a = {v['V']:.3g} V, J = {v['J']:.3g} kg·m², "
-                f"Ra = {v['Ra']:.3g} Ω, Kt = Ke = {v['Kt']:.3g}; tau_e = "
-                f"{1e3 * m.electrical_time_constant:.3g} ms, tau_m = {m.tau_m:.4g} s, "
-                f"steady speed {m.steady_state(v['V'])['omega']:.4g} rad/s")
-
-    def animation_html(self, frames: int = 30) -> str:
-        """The circuit's current and the turning rotor as a kernel-free JavaScript animation."""
-        fig = Figure(figsize=(5.0, 2.2), dpi=72)
-        drawing = MotorDrawing(fig.add_axes((0, 0, 1, 0.85)), self.la_toggle.value)
-        label = fig.text(0.02, 0.9, "", fontsize=9)
         r = self.response_data
-        peak = np.abs(r.i_a).max() or 1.0
+        return (f"DC Motor Model Visualization: V_a = {eng(self.V, 'V')}, "
+                f"J = {self.J:.3g} kg·m², Ra = {eng(self.Ra, 'Ω')}, "
+                f"Kt = Ke = {self.Kt:.3g} N·m/A, "
+                f"La {'included' if self.include_La else 'neglected'}; "
+                f"tau_e = {eng(r.tau_e, 's')}, tau_m = {eng(r.tau_m, 's')}, "
+                f"steady speed {self.model.steady_state(self.V)['omega']:.4g} rad/s")
 
-        def draw(n):
-            i = round(n * (len(r.timepts) - 1) / (frames - 1))
-            drawing.place(self._angle_scale * r.theta[i] * (FRAMES - 1) / (frames - 1),
-                          r.i_a[i] / peak)
-            label.set_text(f"t = {r.timepts[i]:.3g} s   i_a = {r.i_a[i]:.3g} A   "
-                           f"ω = {r.omega[i]:.4g} rad/s")
-            return [*drawing.artists, label]
+    def alt_text(self) -> str:
+        r = self.response_data
+        k = int(np.argmax(r.zoom_i_a))
+        surge = (f"the current rises over the first milliseconds to {eng(r.zoom_i_a[k], 'A')} "
+                 f"at {eng(r.zoom_timepts[k], 's')}" if r.include_La else
+                 f"the current jumps to {eng(r.zoom_i_a[0], 'A')} (La neglected)")
+        load = (f", a {LOAD_TORQUE:g} N·m load step at {eng(r.load_time, 's')}"
+                if r.load_time is not None else "")
+        return (f"Response of a DC motor (Ra = {eng(self.Ra, 'Ω')}, Kt = Ke = "
+                f"{self.Kt:.3g} N·m/A, J = {self.J:.3g} kg·m²) to a {eng(self.V, 'V')} "
+                f"step{load}: {surge}, then decays as the speed rises to "
+                f"{r.omega[-1]:.4g} rad/s with tau_m = {eng(r.tau_m, 's')}; plots of current, "
+                f"speed, voltage and torque over {eng(r.span, 's')}.")
 
-        return kernel_free_animation(fig, draw, frames)
+    def static_figure(self) -> Figure:
+        """The four plots, the zoomed current and the readouts (no JavaScript needed)."""
+        r = self.response_data
+        fig = new_figure((7.4, 4.6))
+        scale, unit = time_unit(r.span)
+        series = [("i_a", r.i_a, "current $i_a$ [A]"),
+                  ("omega", r.omega, r"speed $\omega$ [rad/s]"),
+                  ("v_a", r.v_a, "voltage $v_a$ [V]"), ("torque", r.torque, r"torque $\tau$ [N·m]")]
+        for n, (_, y, title) in enumerate(series):
+            ax = fig.add_axes((0.08 + 0.3 * (n % 2), 0.58 - 0.46 * (n // 2), 0.24, 0.33))
+            ax.plot(r.timepts / scale, y, lw=1.8)
+            if n == 3:
+                ax.plot(r.timepts / scale, r.tau_L, "--", color="0.3", lw=1.2,
+                        label=r"load $\tau_L$")
+                ax.legend(fontsize=7)
+            ax.set_title(title, fontsize=8, loc="left")
+            ax.tick_params(labelsize=7)
+            ax.grid(alpha=0.3)
+            if n >= 2:
+                ax.set_xlabel(f"time t [{unit}]", fontsize=8)
+        zscale, zunit = time_unit(r.zoom_span)
+        ax = fig.add_axes((0.7, 0.58, 0.27, 0.33))
+        ax.plot(r.zoom_timepts / zscale, r.zoom_i_a, lw=1.8, color="#d62728")
+        ax.set_title(f"$i_a$ over the first {ZOOM_TAU_E} τe", fontsize=8, loc="left")
+        ax.set_xlabel(f"time t [{zunit}]", fontsize=8)
+        ax.tick_params(labelsize=7)
+        ax.grid(alpha=0.3)
+        text = "\n".join(f"{_plain(label)}: {value}" for label, value in readout_rows(r, r.span))
+        fig.text(0.68, 0.42, text, va="top", fontsize=6.5, family="DejaVu Sans")
+        return fig
 
-    def static_html(self) -> str:
-        """The microsim as it stands, as HTML that needs no kernel: picture and animation."""
-        return static_panel(self.blitter.png(), self.readout_html.value) + self.animation_html()
+
+def _check_scenario(scenario: str) -> str:
+    if scenario not in SCENARIOS:
+        raise ValueError(f"scenario must be one of {', '.join(SCENARIOS)}, got {scenario!r}")
+    return scenario
+
+
+def _plain(label: str) -> str:
+    return re.sub(r"<sub>(.*?)</sub>", r"\1", label)
+
+
+READOUT_LABELS = [
+    ("t", "time shown"),
+    ("v<sub>a</sub>, i<sub>a</sub>, e<sub>b</sub>", "armature voltage, current, back-EMF"),
+    ("τ = K<sub>t</sub>i<sub>a</sub>, τ<sub>L</sub>", "motor torque, load torque"),
+    ("ω, θ", "speed, angle"),
+    ("P<sub>elec</sub> = v<sub>a</sub>i<sub>a</sub>", "electrical power in"),
+    ("P<sub>mech</sub> = τω", "mechanical power out"),
+    ("τ<sub>e</sub> = L<sub>a</sub>/R<sub>a</sub>", "electrical time constant"),
+    ("τ<sub>m</sub> = JR<sub>a</sub>/(R<sub>a</sub>B + K<sub>t</sub>K<sub>e</sub>)",
+     "motor time constant"),
+    ("neglecting L<sub>a</sub>", "fair while τe/τm is small"),
+]
+
+
+def readout_rows(r: MotorResponse, t: float) -> list[tuple[str, str]]:
+    """The panel at time ``t`` [s], (label with <sub> tags, value as plain text), as the
+    page shows it."""
+    s = {k: v + 0.0 if isinstance(v, float) else v for k, v in r.at(t).items()}  # no -0
+    ratio = r.tau_e / r.tau_m
+    values = [
+        f"{t:.4g} s",
+        f"{eng(s['v_a'], 'V')}, {eng(s['i_a'], 'A')}, {eng(s['e_b'], 'V')}",
+        f"{eng(s['tau_m'], 'N·m')}, {eng(s['tau_L'], 'N·m')}",
+        f"{s['omega']:.4g} rad/s, {s['theta']:.4g} rad",
+        eng(s["P_elec"], "W"),
+        eng(s["P_mech"], "W"),
+        eng(r.tau_e, "s") + ("" if r.include_La else " (neglected)"),
+        eng(r.tau_m, "s"),
+        f"{'fair' if ratio <= FAIR_INDUCTANCE_RATIO else 'not fair'}: τe/τm = {ratio:.3g}",
+    ]
+    return [(label, value) for (label, _), value in zip(READOUT_LABELS, values, strict=True)]
+
+
+def live_labels(r: MotorResponse, t: float) -> dict[str, str]:
+    """The values written on the drawing at time ``t`` [s] (after each name), as the page
+    shows them."""
+    s = {k: v + 0.0 if isinstance(v, float) else v for k, v in r.at(t).items()}
+    return {"v_a": eng(s["v_a"], "V"), "i_a": eng(s["i_a"], "A"), "e_b": eng(s["e_b"], "V"),
+            "tau": eng(s["tau_m"], "N·m"), "omega": f"{s['omega']:.4g} rad/s",
+            "theta": f"{s['theta']:.4g} rad", "P_elec": eng(s["P_elec"], "W"),
+            "P_mech": eng(s["P_mech"], "W")}
