@@ -1,4 +1,5 @@
-"""Interactive microsims (ipywidgets + matplotlib), one module per microsim."""
+"""Interactive microsims, one module per microsim: each a widget the browser draws
+(see ``_browser.py``), with a pure response function in Python as its reference."""
 
 from ._view import REGIME_COLORS
 from .analog_comparison import AnalogComparison, analog_responses

@@ -56,6 +56,7 @@ function liveText(parent, attrs, name, sub, key) {
 function render({ model, el }) {
   const S = model.get("settings_");
   const root = html("div", { class: "microsim microsim-dc" }, el);
+  ownKeys(root);
   root.innerHTML = `<style>
     .microsim-dc { font: 13px sans-serif; color: #222; max-width: 740px; }
     .microsim-dc svg { display: block; width: 100%; height: auto; }

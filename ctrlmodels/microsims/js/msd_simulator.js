@@ -33,6 +33,7 @@ function render({ model, el }) {
   const S = model.get("settings_");
   const names = ["m", "b", "k"], units = { m: "kg", b: "N·s/m", k: "N/m" };
   const root = html("div", { class: "microsim microsim-msd" }, el);
+  ownKeys(root);
   root.innerHTML = `<style>
     .microsim-msd { font: 13px sans-serif; color: #222; }
     .microsim-msd .row { display: flex; flex-wrap: wrap; gap: 8px; align-items: flex-start; }
