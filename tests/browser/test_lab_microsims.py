@@ -2,11 +2,9 @@
 Chromium, each microsim notebook run, every control used.
 
 The view is the same widget as on the website, so the same checks drive it
-(tests/browser/microsims: 200 and more settings compared with the Python model,
-every control, the keyboard).  Here they run in JupyterLab, with a kernel behind
-the widget: a move in the page also reaches the kernel's widget, and a change from
-Python reaches the page.  A screenshot of each microsim goes to
-``test-artifacts/lab-<notebook>.png``.
+(tests/browser/microsims: every control, the keyboard, the page compared with the
+Python model; here over fewer random settings than on the website, where it is 200).
+A screenshot of each microsim goes to ``test-artifacts/lab-<notebook>.png``.
 
 (Notebook 05, rotational systems, has no microsim.)
 """
@@ -59,11 +57,17 @@ def open_microsim(lab, browser):
             lab_driver.shutdown_kernels(lab)
 
 
+LAB_RANDOM_POINTS = 30   # the website's test compares 200 random settings; the view is the same
+
+
 @pytest.mark.parametrize("notebook", MICROSIMS)
-def test_microsim_in_jupyterlab(open_microsim, notebook):
+def test_microsim_in_jupyterlab(open_microsim, notebook, monkeypatch):
+    """Every control, the keyboard, and the page against the Python model at the corners,
+    the special points and 30 random settings (200 on the website, same view)."""
     page, sim = open_microsim(notebook)
     checker = importlib.import_module(f"microsims.{MICROSIMS[notebook]}")
-    assert checker.check(page, sim) >= 200
+    monkeypatch.setattr(checker, "RANDOM_POINTS", LAB_RANDOM_POINTS)
+    assert checker.check(page, sim) >= LAB_RANDOM_POINTS
 
 
 def test_the_driver_fails_naming_what_it_waited_for(lab, browser):

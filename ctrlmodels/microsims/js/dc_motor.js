@@ -61,8 +61,8 @@ function render({ model, el }) {
     .microsim-dc { font: 13px sans-serif; color: #222; max-width: 740px; }
     .microsim-dc svg { display: block; width: 100%; height: auto; }
     .microsim-dc .row { display: flex; flex-wrap: wrap; gap: 8px 16px; align-items: flex-start; }
-    .microsim-dc table { flex: 1 1 330px; display: table; width: auto; margin: 0;
-      border-collapse: collapse; font-size: 12.5px; }
+    .microsim-dc .readout-box { flex: 1 1 330px; min-width: 0; overflow-x: auto; }
+    .microsim-dc table { margin: 0; border-collapse: collapse; font-size: 12.5px; }
     .microsim-dc table td { padding: 1px 8px 1px 0; vertical-align: top; text-align: left;
       white-space: nowrap; border: none; }
     .microsim-dc .zoom { flex: 1 1 300px; max-width: 360px; }
@@ -151,7 +151,8 @@ function render({ model, el }) {
 
   // ------------------------------------------------------------ readouts and the zoom
   const row = html("div", { class: "row" }, root);
-  const table = html("table", { class: "readouts" }, row);
+  // the table in a box of its own: the book's theme styles tables that are flex items
+  const table = html("table", { class: "readouts" }, html("div", { class: "readout-box" }, row));
   const cells = S.readout_labels.map((text) => {
     const tr = html("tr", {}, table);
     html("td", {}, tr).innerHTML = text;
