@@ -1,18 +1,25 @@
-"""The Analogous Systems Comparison, driven from Python.
+"""The Analogous Systems Comparison from Python: its reference responses and the widget.
 
-The two curves must coincide to numerical precision; each is checked
-against an integration of its own differential equation written out here.
+The two curves must coincide to numerical precision; each is checked against an
+integration of its own differential equation written out here.  What the browser draws
+and plays is checked against the same reference in tests/browser (microsims/analog.py).
 """
 
+import base64
+import html
+import io
 import itertools
+import json
 import math
+import re
 
 import numpy as np
 import pytest
+from PIL import Image
 from scipy.integrate import solve_ivp
 
 from ctrlmodels.microsims import AnalogComparison, analog_responses
-from ctrlmodels.microsims.analog_comparison import FRAMES, MASS, RANGES
+from ctrlmodels.microsims.analog_comparison import MASS, RANGES, polynomial_text, readout_rows
 
 CORNERS = list(itertools.product(RANGES["wn"], RANGES["zeta"]))
 
@@ -28,13 +35,14 @@ def integrate_mass(wn, zeta, timepts, impulse=False):
 
 
 def integrate_parallel_rlc(R, L, C, timepts):
-    """Flux linkage λ = L i_L of a parallel RLC after a unit current step (KCL)."""
+    """Node voltage v and flux linkage λ = L i_L of a parallel RLC after a unit current
+    step (KCL)."""
     def rhs(t, y):
         v, i_L = y
         return [(1.0 - v / R - i_L) / C, v / L]
     sol = solve_ivp(rhs, (0, timepts[-1]), [0.0, 0.0], t_eval=timepts, method="DOP853",
                     rtol=1e-11, atol=1e-13)
-    return L * sol.y[1]
+    return sol.y[0], L * sol.y[1]
 
 
 def integrate_series_rlc(R, L, C, timepts):
@@ -44,37 +52,42 @@ def integrate_series_rlc(R, L, C, timepts):
     return sol.y[0]
 
 
-@pytest.fixture(scope="module")
-def sim():
-    return AnalogComparison()
-
-
 @pytest.mark.parametrize("analogy", ["force-voltage", "force-current"])
 @pytest.mark.parametrize("wn, zeta", CORNERS)
-def test_curves_coincide_and_match_integration(sim, analogy, wn, zeta):
-    sim.set_analogy(analogy)
-    sim.update(wn=wn, zeta=zeta)
-    sim.apply("step")
-    r = sim.response_data
-    x_line = sim.lines["mechanical"].get_ydata()
-    y_line = sim.lines["electrical"].get_ydata()
-    assert np.allclose(x_line, y_line, rtol=1e-12, atol=1e-15)
+def test_curves_coincide_and_match_integration(analogy, wn, zeta):
+    r = analog_responses(wn, zeta, analogy, "step")
+    assert np.allclose(r.x, r.y, rtol=1e-12, atol=1e-15)
     expected = integrate_mass(wn, zeta, r.timepts)
-    assert np.allclose(x_line, expected, atol=1e-7 * max(1, np.abs(expected).max()))
+    assert np.allclose(r.x, expected, atol=1e-7 * max(1, np.abs(expected).max()))
     R, L, C = r.electrical.R, r.electrical.L, r.electrical.C
-    circuit = (integrate_series_rlc if analogy == "force-voltage" else integrate_parallel_rlc)(
-        R, L, C, r.timepts)
-    assert np.allclose(y_line, circuit, atol=1e-7 * max(1, np.abs(circuit).max()))
+    if analogy == "force-voltage":
+        q = integrate_series_rlc(R, L, C, r.timepts)
+        assert np.allclose(r.y, q, atol=1e-7 * max(1, np.abs(q).max()))
+        assert np.allclose(r.bar, q / C, atol=1e-7 * max(1, np.abs(q / C).max()))   # v_C = q/C
+    else:
+        v, flux = integrate_parallel_rlc(R, L, C, r.timepts)
+        assert np.allclose(r.y, flux, atol=1e-7 * max(1, np.abs(flux).max()))
+        assert np.allclose(r.bar, flux, atol=1e-7 * max(1, np.abs(flux).max()))
+
+
+def test_the_bar_moves_with_the_mass_in_both_analogies():
+    # force-current: the bar is λ (in phase with x), not the node voltage v, which is
+    # the analog of the velocity and peaks a quarter period earlier
+    r = analog_responses(4.0, 0.0, "force-current", "step")
+    v, _ = integrate_parallel_rlc(r.electrical.R, r.electrical.L, r.electrical.C, r.timepts)
+    assert np.allclose(r.bar, r.x, atol=1e-9)
+    assert np.corrcoef(r.bar - r.bar.mean(), v)[0, 1] == pytest.approx(0, abs=0.05)
+    assert dict(readout_rows(r))["moving bar"].startswith("flux linkage λ")
+    fv = analog_responses(4.0, 0.0, "force-voltage", "step")
+    assert np.allclose(fv.bar, 16.0 * fv.x, atol=1e-9)             # v_C = k x, k = 16 N/m
 
 
 @pytest.mark.parametrize("analogy, expected", [
     ("force-voltage", lambda m, b, k: {"L": m, "R": b, "C": 1 / k}),
     ("force-current", lambda m, b, k: {"C": m, "R": 1 / b, "L": 1 / k}),
 ])
-def test_component_values_follow_the_chapter_mapping(sim, analogy, expected):
-    sim.set_analogy(analogy)
-    sim.update(wn=8.0, zeta=0.5)
-    r = sim.readouts
+def test_component_values_follow_the_chapter_mapping(analogy, expected):
+    r = AnalogComparison(wn=8.0, zeta=0.5, analogy=analogy).readouts
     m, b, k = MASS, 2 * 0.5 * 8.0 * MASS, 64.0 * MASS
     assert (r["m"], r["b"], r["k"]) == pytest.approx((m, b, k))
     for name, value in expected(m, b, k).items():
@@ -83,82 +96,92 @@ def test_component_values_follow_the_chapter_mapping(sim, analogy, expected):
     assert r["zeta_electrical"] == pytest.approx(0.5, rel=1e-12)
 
 
-def test_switching_analogy_keeps_the_response(sim):
-    sim.update(wn=3.0, zeta=0.3)
-    sim.set_analogy("force-voltage")
-    voltage = sim.lines["electrical"].get_ydata().copy()
-    sim.analogy_buttons.value = "force-current"            # the radio buttons
-    assert sim.readouts["analogy"] == "force-current"
-    assert np.allclose(sim.lines["electrical"].get_ydata(), voltage, rtol=1e-12, atol=1e-15)
-    assert "force-current" in sim.panel_html.value
-
-
-def test_impulse_button_applies_an_impulse_to_both(sim):
-    sim.update(wn=4.0, zeta=0.1)
-    sim.impulse_button.click()
-    r = sim.response_data
+def test_impulse_into_both():
+    r = analog_responses(4.0, 0.1, "force-voltage", "impulse")
     expected = integrate_mass(4.0, 0.1, r.timepts, impulse=True)
-    assert np.allclose(sim.lines["mechanical"].get_ydata(), expected, atol=1e-8)
-    assert np.allclose(sim.lines["electrical"].get_ydata(), expected, atol=1e-8)
-    assert sim.play.playing
-
-
-def test_toggles_hide_each_curve(sim):
-    sim.show_electrical.value = False
-    assert not sim.lines["electrical"].get_visible()
-    assert sim.lines["mechanical"].get_visible()
-    sim.show_electrical.value = True
-    sim.show_mechanical.value = False
-    assert not sim.lines["mechanical"].get_visible()
-    sim.show_mechanical.value = True
-
-
-@pytest.mark.parametrize("frame", [0, 40, FRAMES - 1])
-def test_animation_frame_moves_mass_and_bar(sim, frame):
-    sim.set_analogy("force-voltage")
-    sim.update(wn=5.0, zeta=0.2)
-    sim.apply("step")
-    sim.frame_slider.value = frame
-    r = sim.readouts
-    t = frame * r["span"] / (FRAMES - 1)
-    x = integrate_mass(5.0, 0.2, np.array([0.0, t]))[-1] if t else 0.0
-    assert r["x"] == pytest.approx(x, abs=1e-8)
-    # series RLC: capacitor voltage = q/C = k x for the mapped circuit
-    assert r["capacitor_voltage"] == pytest.approx(25.0 * x, abs=1e-7)
-    assert sim.bar.get_height() == pytest.approx(r["capacitor_voltage"])
-
-
-def test_panel_shows_identical_transfer_functions(sim):
-    sim.set_analogy("force-voltage")
-    sim.update(wn=5.0, zeta=0.2)
-    html = sim.panel_html.value
-    # 1/(m s² + b s + k) with m = 1 kg, b = 2ζωn = 2 N·s/m, k = ωn² = 25 N/m
-    denominator = "<i>s</i><sup>2</sup> + 2 <i>s</i> + 25"
-    assert html.count(f"border-top:1px solid'>{denominator}</span>") == 2
-    assert "$" not in html and "\\frac" not in html       # HTML, nothing left for MathJax
-
-
-@pytest.mark.parametrize("call, error, match", [
-    (lambda s: s.update(wn=30.0), ValueError, "wn must be between 1 and 20"),
-    (lambda s: s.update(zeta=-0.1), ValueError, "zeta must be between 0 and 2"),
-    (lambda s: s.update(m=1.0), TypeError, "update\\(\\) takes wn, zeta"),
-    (lambda s: s.set_analogy("voltage-force"), ValueError, "analogy must be one of"),
-    (lambda s: s.apply("ramp"), ValueError, "excitation must be one of"),
-])
-def test_bad_controls_are_refused(sim, call, error, match):
-    with pytest.raises(error, match=match):
-        call(sim)
-
-
-def test_static_view_has_picture_and_animation(sim):
-    html = sim.static_html()
-    assert "data:image/png;base64," in html and "<script" in html
+    assert np.allclose(r.x, expected, atol=1e-8)
+    assert np.allclose(r.y, expected, atol=1e-8)
 
 
 def test_undamped_force_current_analog_leaves_the_resistor_out():
     # b = 0 maps to 1/R = 0: an open resistor, and the LC tank still matches the mass
     r = analog_responses(2.0, 0.0, "force-current")
-    assert r.mechanical.b == 0
-    assert r.electrical.R == math.inf
-    expected = integrate_mass(2.0, 0.0, r.timepts)
-    assert np.allclose(r.y, expected, atol=1e-8)
+    assert r.mechanical.b == 0 and r.electrical.R == math.inf
+    assert np.allclose(r.y, integrate_mass(2.0, 0.0, r.timepts), atol=1e-8)
+    assert dict(readout_rows(r))["electrical"] == "R = ∞ (open), L = 0.25 H, C = 1 F"
+
+
+def test_hand_worked_default_panel():
+    # m = 1 kg, ωn = 5 rad/s, ζ = 0.2: b = 2ζωn m = 2 N·s/m, k = ωn² m = 25 N/m;
+    # series RLC R = 2 Ω, L = 1 H, C = 1/25 F; X/F = Q/V_in = 1/(s² + 2 s + 25)
+    assert AnalogComparison().readout_rows() == [
+        ("analogy", "force-voltage (impedance)"),
+        ("mechanical", "m = 1 kg, b = 2 N·s/m, k = 25 N/m"),
+        ("electrical", "R = 2 Ω, L = 1 H, C = 0.04 F"),
+        ("ωn", "5 rad/s (mechanical), 5 rad/s (electrical)"),
+        ("ζ", "0.2 (mechanical), 0.2 (electrical)"),
+        ("X(s)/F(s)", "1 / (s² + 2 s + 25)"), ("Q(s)/V_in(s)", "1 / (s² + 2 s + 25)"),
+        ("moving bar", "capacitor voltage v_C = q/C (∝ charge q)")]
+
+
+def test_polynomial_text():
+    assert polynomial_text([1.0, 0.0, 4.0]) == "s² + 4"
+    assert polynomial_text([2.5, -1.0, 1.0]) == "2.5 s² − 1 s + 1"
+    assert polynomial_text([1.0]) == "1"
+
+
+def test_update_and_switches():
+    sim = AnalogComparison()
+    sim.update(wn=3.0, zeta=0.3)
+    sim.set_analogy("force-current")
+    rows = dict(sim.readout_rows())
+    assert rows["analogy"] == "force-current (mobility)"
+    assert rows["Λ(s)/I_s(s)"] == rows["X(s)/F(s)"] == "1 / (s² + 1.8 s + 9)"
+    sim.apply("impulse")
+    assert sim.readouts["excitation"] == "impulse"
+    sim.show_electrical = False
+    assert sim.state_values() == {"wn": 3.0, "zeta": 0.3, "analogy": "force-current",
+                                  "excitation": "impulse", "show_mechanical": True,
+                                  "show_electrical": False}
+    assert AnalogComparison(**sim.state_values()).state_values() == sim.state_values()
+    sim.reset()
+    assert (sim.wn, sim.zeta) == (5.0, 0.2)
+
+
+@pytest.mark.parametrize("call, error, match", [
+    (lambda s: s.update(wn=30.0), ValueError, "wn must be between 1 and 20 rad/s"),
+    (lambda s: s.update(zeta=-0.1), ValueError, "zeta must be between 0 and 2"),
+    (lambda s: s.update(m=1.0), TypeError, "update\\(\\) takes wn, zeta"),
+    (lambda s: s.set_analogy("voltage-force"), ValueError,
+     "analogy must be one of force-voltage, force-current, got 'voltage-force'"),
+    (lambda s: s.apply("ramp"), ValueError, "excitation must be one of step, impulse"),
+])
+def test_bad_controls_are_refused(call, error, match):
+    sim = AnalogComparison()
+    with pytest.raises(error, match=match):
+        call(sim)
+    assert (sim.wn, sim.zeta, sim.analogy, sim.excitation) == (5.0, 0.2, "force-voltage", "step")
+
+
+def test_display_bundle_has_the_live_widget_and_a_picture_with_alt_text():
+    sim = AnalogComparison(zeta=0.0, analogy="force-current")
+    data, _ = sim._repr_mimebundle_()
+    assert "application/vnd.jupyter.widget-view+json" in data
+    assert data["text/plain"].startswith("Analogous Systems Comparison (force-current)")
+    img = re.fullmatch(r'<img class="microsim-static" alt="([^"]+)" data-microsim="([^"]+)" '
+                       r'style="max-width:100%" src="data:image/png;base64,([^"]+)"/>',
+                       data["text/html"])
+    assert img, data["text/html"][:300]
+    alt, description, png = (html.unescape(g) for g in img.groups())
+    assert "parallel RLC" in alt and "ζ = 0" in alt and "flux linkage" in alt
+    assert json.loads(description)["values"] == {
+        "wn": 5.0, "zeta": 0.0, "analogy": "force-current", "excitation": "step",
+        "show_mechanical": True, "show_electrical": True}
+    assert Image.open(io.BytesIO(base64.b64decode(png))).size[0] > 500
+
+
+def test_the_view_gets_the_physics_from_the_laws():
+    esm = AnalogComparison()._esm
+    assert "mechanical: ({wn, zeta, m}) => ({m, b: 2*m*wn*zeta, k: m*Math.pow(wn, 2)})" in esm
+    assert "ssParallel: ({R, L, C}) => ({A: [[-1/(C*R), -1/C], [1/L, 0]]" in esm
+    assert "class MassSpringDamperDrawing" in esm and "requestAnimationFrame" in esm
