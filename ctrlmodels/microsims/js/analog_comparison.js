@@ -51,6 +51,7 @@ let radioGroups = 0;
 function render({ model, el }) {
   const S = model.get("settings_");
   const root = html("div", { class: "microsim microsim-analog" }, el);
+  ownKeys(root);
   root.innerHTML = `<style>
     .microsim-analog { font: 13px sans-serif; color: #222; }
     .microsim-analog .row { display: flex; flex-wrap: wrap; gap: 8px; align-items: flex-start; }

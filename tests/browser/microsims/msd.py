@@ -171,9 +171,9 @@ def check_real_time(page, root, handle) -> None:
         assert np.median(lag) < 0.05, f"frames drawn {np.median(lag):.3f} s late"
         reference = STEP_FORCE / model.k * analysis.second_order_step(model.wn, model.zeta, times)
         assert np.max(np.abs([s["x"] for s in playing] - reference)) <= 1e-9 * reference.max()
+        force_scale = float(root.evaluate("el => el.dataset.forceScale"))
         for s in playing:
-            assert math.isclose(s["damper"], -s["fb"] * float(root.evaluate(
-                "el => el.dataset.forceScale")), rel_tol=1e-9, abs_tol=1e-9)
+            assert math.isclose(s["damper"], -s["fb"] * force_scale, rel_tol=1e-9, abs_tol=1e-9)
             if abs(s["v"]) > 1e-3:
                 assert np.sign(s["damper"]) == -np.sign(s["v"]), "the damper's arrow opposes v"
         shift = np.array([s["shift"] for s in playing])
