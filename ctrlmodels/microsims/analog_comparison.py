@@ -310,14 +310,15 @@ class AnalogComparison(Microsim):
     def static_figure(self) -> Figure:
         """The two systems and their overlaid responses (no JavaScript needed)."""
         r = self.response_data
-        fig = new_figure((7.6, 4.4))
-        drawing = MassSpringDrawing(fig.add_axes((0.0, 0.58, 0.42, 0.4)))
+        fig = new_figure((7.6, 5.0))
+        drawing = MassSpringDrawing(fig.add_axes((0.0, 0.64, 0.42, 0.34)))
         drawing.place(1.6 * r.x[-1] / (1.1 * np.abs(r.x).max()),
                       10.0 if r.excitation == "step" else 0.0)
-        draw_schematic(fig.add_axes((0.45, 0.56, 0.3, 0.42)), r.analogy)
-        text = "\n".join(f"{label}: {value}" for label, value in readout_rows(r)[:5])
-        fig.text(0.76, 0.95, text, va="top", fontsize=7, family="DejaVu Sans")
-        ax = fig.add_axes((0.08, 0.1, 0.88, 0.4))
+        draw_schematic(fig.add_axes((0.46, 0.64, 0.5, 0.34)), r.analogy)
+        rows = [f"{label}: {value}" for label, value in readout_rows(r)]
+        fig.text(0.02, 0.62, "\n".join(rows[:4]), va="top", fontsize=8, family="DejaVu Sans")
+        fig.text(0.55, 0.62, "\n".join(rows[4:7]), va="top", fontsize=8, family="DejaVu Sans")
+        ax = fig.add_axes((0.08, 0.1, 0.88, 0.34))
         scale, unit = time_unit(r.span)
         ax.plot(r.timepts / scale, r.x, lw=4, color="#1f77b4", alpha=0.55,
                 label="mechanical: position x [m]")
