@@ -126,6 +126,7 @@ def random_model(model_class, rng):
 
 
 @pytest.mark.parametrize("model_class", MODELS, ids=lambda m: m.__name__)
+@pytest.mark.filterwarnings("ignore:T_amb = .* colder than any room:UserWarning")
 def test_printed_physics_evaluates_to_the_models_numbers(model_class):
     outputs = model_class.outputs()
     physics = constants("PHYSICS", ss=state_space_js(model_class, outputs), tf=transfer_function_js(

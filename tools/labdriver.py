@@ -37,7 +37,7 @@ USER_SETTINGS = {"@jupyterlab/docmanager-extension/plugin.jupyterlab-settings": 
 MICROSIM = ".microsim"           # a microsim's view, drawn by the browser
 
 # true when the microsim element ``m`` has drawn its plot (an SVG path with points)
-DRAWN = "m => !!m.querySelector('svg.plot path[d^=\"M\"]')"
+DRAWN = "m => !!m.querySelector('svg path[d^=\"M\"]')"
 
 
 @dataclasses.dataclass

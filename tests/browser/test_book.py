@@ -171,8 +171,10 @@ def test_microsim_is_live_in_the_page_without_a_kernel(open_page, path):
     assert points >= 200, f"{path}: {points} settings compared"
     root.first.scroll_into_view_if_needed()
     root.first.screenshot(path=str(_browser.artifact(f"book-{path.split('/')[-1]}.png")))
-    fallback = page.locator("noscript").filter(has_text="microsim-static")
-    assert fallback.count() == 1 and 'alt="' in fallback.first.inner_html()
+    fallbacks = page.evaluate("() => [...document.querySelectorAll('noscript')]"
+                              ".map((n) => n.textContent)"
+                              ".filter((t) => t.includes('microsim-static'))")
+    assert len(fallbacks) == 1 and 'alt="' in fallbacks[0]
 
 
 def test_a_live_microsim_page_stays_within_its_download_budget(browser, site):

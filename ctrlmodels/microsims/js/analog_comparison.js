@@ -255,8 +255,16 @@ function render({ model, el }) {
     if (frameRequest === null) frameRequest = requestAnimationFrame(frame);
   }
 
+  // the view's own moves draw once, here; a change from elsewhere (Python, a link) on
+  // the model's change event
+  let own = false;
   const set = (values) => {
-    for (const [k, v] of Object.entries(values)) model.set(k, v);
+    own = true;
+    try {
+      for (const [k, v] of Object.entries(values)) model.set(k, v);
+    } finally {
+      own = false;
+    }
     model.save_changes();
     draw();
   };
@@ -268,7 +276,7 @@ function render({ model, el }) {
   impulseButton.addEventListener("click", () => { set({ excitation: "impulse" }); play(); });
   showMechanical.addEventListener("click", () => set({ show_mechanical: !model.get("show_mechanical") }));
   showElectrical.addEventListener("click", () => set({ show_electrical: !model.get("show_electrical") }));
-  const redraw = () => draw();
+  const redraw = () => { if (!own) draw(); };
   const replay = () => { draw(); play(); };
   const traits = ["wn", "zeta", "analogy", "show_mechanical", "show_electrical"];
   for (const n of traits) model.on(`change:${n}`, redraw);

@@ -398,8 +398,16 @@ function render({ model, el }) {
     root.dataset.playing = "false";
   }
 
+  // the view's own moves draw once, here; a change from elsewhere (Python, a link) on
+  // the model's change event
+  let own = false;
   const set = (values) => {
-    for (const [key, v] of Object.entries(values)) model.set(key, v);
+    own = true;
+    try {
+      for (const [key, v] of Object.entries(values)) model.set(key, v);
+    } finally {
+      own = false;
+    }
     model.save_changes();
     recompute();
   };
@@ -417,7 +425,7 @@ function render({ model, el }) {
     show(time);
   });
   const traits = [...MOTOR_NAMES, "include_La", "scenario"];
-  const redraw = () => recompute();
+  const redraw = () => { if (!own) recompute(); };
   for (const n of traits) model.on(`change:${n}`, redraw);
   pause();
   recompute();

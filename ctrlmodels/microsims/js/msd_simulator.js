@@ -192,8 +192,16 @@ function render({ model, el }) {
     if (frameRequest === null) frameRequest = requestAnimationFrame(frame);
   }
 
+  // the view's own moves draw once, here; a change from elsewhere (Python, a link) on
+  // the model's change event
+  let own = false;
   const set = (values) => {
-    for (const [k, v] of Object.entries(values)) model.set(k, v);
+    own = true;
+    try {
+      for (const [k, v] of Object.entries(values)) model.set(k, v);
+    } finally {
+      own = false;
+    }
     model.save_changes();
     draw();
   };
@@ -205,7 +213,7 @@ function render({ model, el }) {
     const [low, high] = S.ranges.b;
     set({ b: Math.min(Math.max(PHYSICS.criticalB(parameters()), low), high) });
   });
-  const redraw = () => draw();
+  const redraw = () => { if (!own) draw(); };
   const replay = () => { draw(); if (model.get("excitation") === "rest") playing = null; else play(); };
   for (const n of names) model.on(`change:${n}`, redraw);
   model.on("change:excitation", replay);

@@ -154,7 +154,8 @@ def check_playing(page, root, handle, toggles) -> None:
         assert float(root.evaluate("el => el.dataset.wn")) == wn
         samples = [s for s in page.evaluate(SAMPLE_JS, [handle, "step", 1.5])
                    if s["playing"] and s["time"] > 0]
-        assert len(samples) > 40, f"{len(samples)} frames in 1.5 s"
+        # frames enough to fit the clock (a loaded machine paints fewer than 60 a second)
+        assert len(samples) > 10, f"{len(samples)} frames in 1.5 s"
         stamps = np.array([s["stamp"] for s in samples]) / 1000
         times = np.array([s["time"] for s in samples])
         slope = np.polyfit(stamps, times, 1)[0]

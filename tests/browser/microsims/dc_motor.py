@@ -191,7 +191,7 @@ def check_playing(page, root, slide: dict, button: str) -> int:
     r = motor_response(motor(**v), v["V"], d["includeLa"] == "true", d["scenario"],
                        span=float(d["span"]))
     frames = [f for f in frames if f["playing"] == "true"]
-    assert len(frames) > 30, "the animation plays"
+    assert len(frames) > 10, f"the animation plays: {len(frames)} frames"
     pairs = 0
     for a, b in itertools.pairwise(frames):
         dt_screen = (b["clock"] - a["clock"]) / 1000

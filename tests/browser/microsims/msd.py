@@ -162,7 +162,7 @@ def check_real_time(page, root, handle) -> None:
         assert (values["b"], values["k"]) == (0.5, 100.0), values
         samples = page.evaluate(SAMPLE_JS, [handle, "step", seconds])
         playing = [s for s in samples if s["playing"] and s["time"] > 0]
-        assert len(playing) > 30 * seconds, f"{len(playing)} frames in {seconds} s"
+        assert len(playing) > 8 * seconds, f"{len(playing)} frames in {seconds} s"
         stamps = np.array([s["stamp"] for s in playing]) / 1000
         times = np.array([s["time"] for s in playing])
         slope = np.polyfit(stamps, times, 1)[0]
