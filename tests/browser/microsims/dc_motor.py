@@ -8,6 +8,7 @@ from __future__ import annotations
 import itertools
 import json
 import math
+import time
 
 import numpy as np
 
@@ -247,9 +248,11 @@ def check_keyboard(page, root) -> None:
     assert math.isclose(float(root.evaluate("el => el.dataset.time")),
                         float(root.evaluate("el => el.dataset.span")) / 800, rel_tol=1e-12)
     root.locator('button[data-action="voltage"]').focus()
+    pressed = time.monotonic()
     page.keyboard.press("Enter")
     assert root.evaluate("el => el.dataset.scenario") == "voltage"
-    assert float(root.evaluate("el => el.dataset.time")) < 0.1
+    shown = float(root.evaluate("el => el.dataset.time"))        # played again from 0
+    assert shown <= PLAYBACK_RATE * (time.monotonic() - pressed) + 1e-3, shown
 
 
 def check(page, root) -> int:
