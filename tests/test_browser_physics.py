@@ -27,7 +27,7 @@ from ctrlmodels.microsims.rlc_explorer import format_pole
 from helpers import run_node
 
 LIBRARY_JS = "\n".join((JS / name).read_text() for name in LIBRARY)
-RNG = np.random.default_rng(17)
+SEED = 17          # each test draws its own cases, whichever worker runs it
 
 
 def library(body: str, payload, physics: str = ""):
@@ -36,7 +36,8 @@ def library(body: str, payload, physics: str = ""):
 
 
 def test_number_formats_are_pythons():
-    values = np.concatenate([10.0 ** RNG.uniform(-11, 8, 400), -(10.0 ** RNG.uniform(-9, 7, 100)),
+    rng = np.random.default_rng(SEED)
+    values = np.concatenate([10.0 ** rng.uniform(-11, 8, 400), -(10.0 ** rng.uniform(-9, 7, 100)),
                              [0.0, 1.0, 9.9995, 99.95, 1000.0, 1e4, 0.0001, 0.00009999, 123456.7,
                               2.5, 0.125, 1e-5, 3.14159e-5]])
     values = [float(v) for v in values]
@@ -52,16 +53,18 @@ def test_number_formats_are_pythons():
 
 
 def test_round_ceilings_are_pythons():
-    values = [float(v) for v in 10.0 ** RNG.uniform(-7, 4, 300)] + [0.01, 0.0008, 1.2, 5e-5]
+    rng = np.random.default_rng(SEED)
+    values = [float(v) for v in 10.0 ** rng.uniform(-7, 4, 300)] + [0.01, 0.0008, 1.2, 5e-5]
     assert library("output(INPUT.map(niceCeiling));", values) == \
         [nice_ceiling(v) for v in values]
 
 
 def test_matrix_exponential_is_scipys():
+    rng = np.random.default_rng(SEED)
     matrices = []
     for n in (1, 2, 3, 4, 5):
         for scale in (1e-3, 1.0, 30.0):
-            matrices.append((RNG.normal(size=(n, n)) * scale).tolist())
+            matrices.append((rng.normal(size=(n, n)) * scale).tolist())
     # the steps the views take: R = 1 Ω, L = 1 H, C = 0.1 µF over 1/16 period; a stiff circuit
     matrices.append((np.array([[0.0, 1e7], [-1.0, -1.0]]) * 1.24e-4).tolist())
     matrices.append((np.array([[-1e6, 0.0], [0.0, -10.0]]) * 1.25e-3).tolist())
@@ -73,9 +76,10 @@ def test_matrix_exponential_is_scipys():
 
 
 def test_damping_poles_and_time_windows_are_the_analysis_modules():
+    rng = np.random.default_rng(SEED)
     cases = [(float(wn), float(z)) for wn, z in
-             zip(10.0 ** RNG.uniform(-2, 6, 300), np.concatenate(
-                 [RNG.uniform(0, 3, 290), [0.0, 1.0, 1 + 1e-7, 1 - 1e-7, 1 + 2e-6, 50.0, 1e-5,
+             zip(10.0 ** rng.uniform(-2, 6, 300), np.concatenate(
+                 [rng.uniform(0, 3, 290), [0.0, 1.0, 1 + 1e-7, 1 - 1e-7, 1 + 2e-6, 50.0, 1e-5,
                                            0.999, 1.001, 2.0]]), strict=True)]
     seen = library("output(INPUT.map(([wn, z]) => [classifyDamping(z, 1e-6), "
                    "secondOrderPoles(wn, z, 1e-6), timeWindow(wn, z, 1e-6)]));", cases)
@@ -89,10 +93,12 @@ def test_damping_poles_and_time_windows_are_the_analysis_modules():
 
 def test_step_metrics_are_the_exact_ones():
     """On the standard second-order system, against root brackets of its closed form."""
+    rng = np.random.default_rng(SEED)
     cases = [(float(wn), float(z)) for wn, z in zip(
-        10.0 ** RNG.uniform(-1, 5, 120),
-        np.concatenate([RNG.uniform(0.02, 3, 110), [1.0, 1e-3, 0.9976, 1.021, 5.0, 0.05, 0.7,
+        10.0 ** rng.uniform(-1, 5, 120),
+        np.concatenate([rng.uniform(0.02, 3, 110), [1.0, 1e-3, 0.9976, 1.021, 5.0, 0.05, 0.7,
                                                     0.3, 1.5, 20.0]]), strict=True)]
+    cases.append((91778.0412035339, 5.0))       # stiff: fast pole 9.1e5, slow 9.3e3 rad/s
     seen = library("""
 output(INPUT.map(([wn, z]) => {
   const sys = { A: [[0, 1], [-wn * wn, -2 * z * wn]], B: [[0], [wn * wn]], C: [[1, 0]], D: [[0]] };
@@ -101,7 +107,8 @@ output(INPUT.map(([wn, z]) => {
     for (wn, zeta), m in zip(cases, seen, strict=True):
         expected = analysis.second_order_metrics(wn, zeta)
         assert m["final"] == pytest.approx(1, rel=1e-12)
-        assert m["settling"] == pytest.approx(expected.settling_time, rel=1e-9), (wn, zeta)
+        # a stiff system's states carry ~1e-10 of rounding after a thousand steps
+        assert m["settling"] == pytest.approx(expected.settling_time, rel=1e-7), (wn, zeta)
         if analysis.classify_damping(zeta) == "underdamped":
             # near critical damping the extremum is a zero of e^(-45)·sin(wd t): 1e-9 of it
             assert m["peakTime"] == pytest.approx(expected.peak_time, rel=1e-7), (wn, zeta)
@@ -128,10 +135,11 @@ def random_model(model_class, rng):
 @pytest.mark.parametrize("model_class", MODELS, ids=lambda m: m.__name__)
 @pytest.mark.filterwarnings("ignore:T_amb = .* colder than any room:UserWarning")
 def test_printed_physics_evaluates_to_the_models_numbers(model_class):
+    rng = np.random.default_rng(SEED)
     outputs = model_class.outputs()
     physics = constants("PHYSICS", ss=state_space_js(model_class, outputs), tf=transfer_function_js(
         model_class, model_class.default_input, model_class.default_output))
-    models = [random_model(model_class, RNG) for _ in range(20)]
+    models = [random_model(model_class, rng) for _ in range(20)]
     seen = library("output(INPUT.map((p) => [PHYSICS.ss(p), PHYSICS.tf(p)]));",
                    [m.values() for m in models], physics=physics)
     for model, (ss, tf) in zip(models, seen, strict=True):
