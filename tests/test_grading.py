@@ -28,7 +28,8 @@ from instructor import assign, grade, sandbox, source  # noqa: E402
 pytestmark = pytest.mark.integration   # runs kernels: not in run.py test --quick
 
 SOURCE = ROOT / "instructor" / "sources" / "01-circuits-and-mechanics.ipynb"
-TIMEOUT, CELL_TIMEOUT, JOBS = 20, 10, 2     # a cell importing ctrlmodels can take 5 s under load
+# under load a cell importing ctrlmodels takes 5 to 10 s, the solution's 25 cells 20 s and more
+TIMEOUT, CELL_TIMEOUT, JOBS = 40, 20, 2
 ISOLATED = os.geteuid() == 0 or shutil.which("bwrap") is not None
 needs_isolation = pytest.mark.skipif(not ISOLATED, reason="needs root or bubblewrap")
 
@@ -275,7 +276,7 @@ def test_a_planted_wrong_answer_loses_exactly_its_points(graded):
 
 @pytest.mark.parametrize("file, status, words", [
     ("loop.ipynb", "error", f"ran past {CELL_TIMEOUT} s"),
-    ("stubborn-loop.ipynb", "timeout", "time limit of 20 s reached in cell 2"),
+    ("stubborn-loop.ipynb", "timeout", f"time limit of {TIMEOUT} s reached in cell 2"),
     ("memory.ipynb", "error", "MemoryError"),
     ("os-exit.ipynb", "died", "kernel died in cell 2"),
     ("sys-exit.ipynb", "error", "cell 2: SystemExit: 1"),
