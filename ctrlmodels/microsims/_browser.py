@@ -46,6 +46,22 @@ class Parameter(traitlets.Float):
         return value
 
 
+class Choice(traitlets.Unicode):
+    """A microsim's switch among named ``options``; another value is refused with an
+    error naming the switch, the options and the value."""
+
+    def __init__(self, default: str, options, **kwargs):
+        super().__init__(default, **kwargs)
+        self.options = tuple(options)
+        self.tag(sync=True)
+
+    def validate(self, obj, value):
+        if value not in self.options:
+            raise ValueError(f"{self.name} must be one of {', '.join(self.options)}, "
+                             f"got {value!r}")
+        return value
+
+
 @functools.cache
 def module(view_class) -> str:
     """The view's ES module: generated physics, the library, the view's script."""

@@ -29,7 +29,7 @@ from ..derivation import _monic_transfer_function, parameter_symbols
 from ..electrical import ParallelRLC, SeriesRLC
 from ..exercises.exercise import latex_to_text
 from ..mechanical import MassSpringDamper
-from ._browser import Microsim, Parameter
+from ._browser import Choice, Microsim, Parameter
 from ._codegen import constants, state_space_js, transfer_function_js
 from ._view import new_figure, nice_ceiling, time_unit
 from .msd_simulator import MassSpringDrawing
@@ -211,8 +211,8 @@ class AnalogComparison(Microsim):
     LIBRARY_EXTRA = ("mechanical_drawing.js",)
     wn = Parameter(DEFAULTS["wn"], *RANGES["wn"], "rad/s")
     zeta = Parameter(DEFAULTS["zeta"], *RANGES["zeta"], "")
-    analogy = traitlets.Unicode("force-voltage").tag(sync=True)
-    excitation = traitlets.Unicode("step").tag(sync=True)
+    analogy = Choice("force-voltage", TARGETS)
+    excitation = Choice("step", EXCITATIONS)
     show_mechanical = traitlets.Bool(True).tag(sync=True)
     show_electrical = traitlets.Bool(True).tag(sync=True)
     SWITCHES = ("analogy", "excitation", "show_mechanical", "show_electrical")
@@ -222,20 +222,6 @@ class AnalogComparison(Microsim):
         super().__init__(**values)
         for name, value in switches.items():
             setattr(self, name, value)
-
-    @traitlets.validate("analogy")
-    def _check_analogy(self, proposal):
-        if proposal["value"] not in TARGETS:
-            raise ValueError(f"analogy must be one of {', '.join(TARGETS)}, "
-                             f"got {proposal['value']!r}")
-        return proposal["value"]
-
-    @traitlets.validate("excitation")
-    def _check_excitation(self, proposal):
-        if proposal["value"] not in EXCITATIONS:
-            raise ValueError(f"excitation must be one of {', '.join(EXCITATIONS)}, "
-                             f"got {proposal['value']!r}")
-        return proposal["value"]
 
     @classmethod
     def physics(cls) -> str:

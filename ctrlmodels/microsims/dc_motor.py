@@ -25,7 +25,7 @@ from sympy.printing.jscode import jscode
 
 from ..derivation import parameter_symbols
 from ..electromechanical import FAIR_INDUCTANCE_RATIO, DCMotor, SimplifiedDCMotor
-from ._browser import Microsim, Parameter
+from ._browser import Choice, Microsim, Parameter
 from ._codegen import _function, constants, state_space_js, transfer_function_js
 from ._view import eng, new_figure, nice_ceiling, time_unit
 
@@ -205,16 +205,12 @@ class DCMotorSimulator(Microsim):
     Ra = Parameter(DEFAULTS["Ra"], *RANGES["Ra"], "Ω")
     Kt = Parameter(DEFAULTS["Kt"], *RANGES["Kt"], "N·m/A")
     include_La = traitlets.Bool(True).tag(sync=True)
-    scenario = traitlets.Unicode("voltage").tag(sync=True)
+    scenario = Choice("voltage", SCENARIOS)
 
     def __init__(self, include_La: bool = True, scenario: str = "voltage", **values):
         _check_scenario(scenario)
         super().__init__(**values)
         self.include_La, self.scenario = bool(include_La), scenario
-
-    @traitlets.validate("scenario")
-    def _valid_scenario(self, proposal):
-        return _check_scenario(proposal["value"])
 
     @classmethod
     def physics(cls) -> str:

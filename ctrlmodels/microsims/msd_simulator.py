@@ -11,13 +11,12 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
-import traitlets
 from matplotlib.figure import Figure
 from matplotlib.patches import FancyArrow, Rectangle
 
 from .. import analysis
 from ..mechanical import MassSpringDamper
-from ._browser import Microsim, Parameter
+from ._browser import Choice, Microsim, Parameter
 from ._codegen import constants, critical_value_js, state_space_js, transfer_function_js
 from ._view import REGIME_COLORS, eng, new_figure, nice_ceiling, time_unit
 from .rlc_explorer import REGIME_DASHES
@@ -165,18 +164,11 @@ class MSDSimulator(Microsim):
     m = Parameter(DEFAULTS["m"], *RANGES["m"], "kg")
     b = Parameter(DEFAULTS["b"], *RANGES["b"], "N·s/m")
     k = Parameter(DEFAULTS["k"], *RANGES["k"], "N/m")
-    excitation = traitlets.Unicode("step").tag(sync=True)
+    excitation = Choice("step", EXCITATIONS)
 
     def __init__(self, excitation: str = "step", **values):
         super().__init__(**values)
         self.excitation = excitation
-
-    @traitlets.validate("excitation")
-    def _check_excitation(self, proposal):
-        if proposal["value"] not in EXCITATIONS:
-            raise ValueError(f"excitation must be one of {', '.join(EXCITATIONS)}, "
-                             f"got {proposal['value']!r}")
-        return proposal["value"]
 
     @classmethod
     def physics(cls) -> str:

@@ -255,19 +255,7 @@ function render({ model, el }) {
     if (frameRequest === null) frameRequest = requestAnimationFrame(frame);
   }
 
-  // the view's own moves draw once, here; a change from elsewhere (Python, a link) on
-  // the model's change event
-  let own = false;
-  const set = (values) => {
-    own = true;
-    try {
-      for (const [k, v] of Object.entries(values)) model.set(k, v);
-    } finally {
-      own = false;
-    }
-    model.save_changes();
-    draw();
-  };
+  const { set, redraw } = ownWrites(model, () => draw());
   for (const n of ["wn", "zeta"]) sliders[n].input.addEventListener("input", () => set({ [n]: sliders[n].value() }));
   for (const [key, input] of Object.entries(radios)) {
     input.addEventListener("change", () => { if (input.checked) set({ analogy: key }); });
@@ -276,7 +264,6 @@ function render({ model, el }) {
   impulseButton.addEventListener("click", () => { set({ excitation: "impulse" }); play(); });
   showMechanical.addEventListener("click", () => set({ show_mechanical: !model.get("show_mechanical") }));
   showElectrical.addEventListener("click", () => set({ show_electrical: !model.get("show_electrical") }));
-  const redraw = () => { if (!own) draw(); };
   const replay = () => { draw(); play(); };
   const traits = ["wn", "zeta", "analogy", "show_mechanical", "show_electrical"];
   for (const n of traits) model.on(`change:${n}`, redraw);

@@ -398,19 +398,7 @@ function render({ model, el }) {
     root.dataset.playing = "false";
   }
 
-  // the view's own moves draw once, here; a change from elsewhere (Python, a link) on
-  // the model's change event
-  let own = false;
-  const set = (values) => {
-    own = true;
-    try {
-      for (const [key, v] of Object.entries(values)) model.set(key, v);
-    } finally {
-      own = false;
-    }
-    model.save_changes();
-    recompute();
-  };
+  const { set, redraw } = ownWrites(model, () => recompute());
   for (const n of MOTOR_NAMES) sliders[n].input.addEventListener("input", () => set({ [n]: sliders[n].value() }));
   laButton.addEventListener("click", () => set({ include_La: !model.get("include_La") }));
   voltageButton.addEventListener("click", () => { set({ scenario: "voltage" }); play(0); });
@@ -425,7 +413,6 @@ function render({ model, el }) {
     show(time);
   });
   const traits = [...MOTOR_NAMES, "include_La", "scenario"];
-  const redraw = () => { if (!own) recompute(); };
   for (const n of traits) model.on(`change:${n}`, redraw);
   pause();
   recompute();

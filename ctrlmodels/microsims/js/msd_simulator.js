@@ -192,19 +192,7 @@ function render({ model, el }) {
     if (frameRequest === null) frameRequest = requestAnimationFrame(frame);
   }
 
-  // the view's own moves draw once, here; a change from elsewhere (Python, a link) on
-  // the model's change event
-  let own = false;
-  const set = (values) => {
-    own = true;
-    try {
-      for (const [k, v] of Object.entries(values)) model.set(k, v);
-    } finally {
-      own = false;
-    }
-    model.save_changes();
-    draw();
-  };
+  const { set, redraw } = ownWrites(model, () => draw());
   for (const n of names) sliders[n].input.addEventListener("input", () => set({ [n]: sliders[n].value() }));
   stepButton.addEventListener("click", () => { set({ excitation: "step" }); play(); show(0); });
   impulseButton.addEventListener("click", () => { set({ excitation: "impulse" }); play(); show(0); });
@@ -213,7 +201,6 @@ function render({ model, el }) {
     const [low, high] = S.ranges.b;
     set({ b: Math.min(Math.max(PHYSICS.criticalB(parameters()), low), high) });
   });
-  const redraw = () => { if (!own) draw(); };
   const replay = () => { draw(); if (model.get("excitation") === "rest") playing = null; else play(); };
   for (const n of names) model.on(`change:${n}`, redraw);
   model.on("change:excitation", replay);

@@ -186,19 +186,7 @@ function render({ model, el }) {
     for (const n of names) root.dataset[n] = p[n];
   }
 
-  // the view's own moves draw once, here; a change from elsewhere (Python, a link) on
-  // the model's change event
-  let own = false;
-  const set = (values) => {
-    own = true;
-    try {
-      for (const [k, v] of Object.entries(values)) model.set(k, v);
-    } finally {
-      own = false;
-    }
-    model.save_changes();
-    draw();
-  };
+  const { set, redraw } = ownWrites(model, () => draw());
   for (const n of names) sliders[n].input.addEventListener("input", () => set({ [n]: sliders[n].value() }));
   reset.addEventListener("click", () => set({ ...S.defaults }));
   critical.addEventListener("click", () => {
@@ -206,7 +194,6 @@ function render({ model, el }) {
     set({ R: PHYSICS.criticalR(p) });
   });
   poleToggle.addEventListener("click", () => set({ show_poles: !model.get("show_poles") }));
-  const redraw = () => { if (!own) draw(); };
   for (const n of [...names, "show_poles"]) model.on(`change:${n}`, redraw);
   draw();
   return () => { for (const n of [...names, "show_poles"]) model.off(`change:${n}`, redraw); };

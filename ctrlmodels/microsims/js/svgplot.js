@@ -26,6 +26,26 @@ function ownKeys(root) {
   root.addEventListener("keydown", (event) => event.stopPropagation());
 }
 
+// A view's writes to its model: set(values) sets them, sends them to the kernel (when
+// there is one) and draws once; redraw is for the model's change events, and draws only
+// for a change from elsewhere (Python), not for the view's own move a second time.
+function ownWrites(model, draw) {
+  let own = false;
+  return {
+    set(values) {
+      own = true;
+      try {
+        for (const [key, value] of Object.entries(values)) model.set(key, value);
+      } finally {
+        own = false;
+      }
+      model.save_changes();
+      draw();
+    },
+    redraw() { if (!own) draw(); },
+  };
+}
+
 let uniqueId = 0;
 const nextId = (stem) => `${stem}-${Date.now().toString(36)}-${uniqueId++}`;
 
