@@ -56,7 +56,7 @@ SAMPLE_JS = """
     const d = root.dataset;
     samples.push({ stamp, now: performance.now(), time: Number(d.time), x: Number(d.x),
       v: Number(d.v), fb: Number(d.fb), playing: d.playing === "true",
-      shift: Number(root.querySelector("rect.mass").getAttribute("x")),
+      shift: Number(root.querySelector("rect.mass").dataset.shift),
       damper: Number(root.querySelector("path.damper-force").dataset.length) });
     if (performance.now() - begin < seconds * 1000) requestAnimationFrame(step);
     else resolve(samples);
@@ -176,21 +176,27 @@ def check_real_time(page, root, handle) -> None:
             assert math.isclose(s["damper"], -s["fb"] * force_scale, rel_tol=1e-9, abs_tol=1e-9)
             if abs(s["v"]) > 1e-3:
                 assert np.sign(s["damper"]) == -np.sign(s["v"]), "the damper's arrow opposes v"
+        reach = float(root.evaluate("el => el.dataset.reach"))
+        x_limit = float(root.evaluate("el => el.dataset.xLimit"))
         shift = np.array([s["shift"] for s in playing])
-        maxima = [_vertex(stamps[i - 1:i + 2], shift[i - 1:i + 2]) for i in range(1, len(shift) - 1)
-                  if shift[i] > shift[i - 1] and shift[i] >= shift[i + 1]]
-        assert len(maxima) >= 3, f"{len(maxima)} maxima of the drawn mass"
-        on_screen = float(np.mean(np.diff(maxima)))
-        assert math.isclose(on_screen, model.damped_period / SPEED, rel_tol=0.01), \
+        assert np.allclose(shift, reference / x_limit * reach, rtol=0, atol=1e-9 * reach), \
+            "the drawn mass is where the model's x is"
+        # the drawn mass's maxima, each bracketed by the frames either side of it, against
+        # the step response's maxima at odd multiples of π/ωd, on the page's clock
+        start = stamps[0] - times[0] / SPEED
+        brackets = [(stamps[i - 1], stamps[i + 1]) for i in range(1, len(shift) - 1)
+                    if shift[i] > shift[i - 1] and shift[i] >= shift[i + 1]]
+        peaks = start + np.arange(1, 2 * len(brackets) + 4, 2) * math.pi / model.wd / SPEED
+        matched = [p for p in peaks if any(a <= p <= b for a, b in brackets)]
+        assert len(brackets) >= 3 and len(matched) == len(brackets), \
+            f"drawn maxima between {brackets}, the model's at {peaks}"
+        centres = [(a + b) / 2 for a, b in brackets]
+        on_screen = float(np.mean(np.diff(centres)))
+        width = max(b - a for a, b in brackets)
+        assert abs(on_screen - model.damped_period / SPEED) <= width / (len(centres) - 1), \
             f"on-screen period {on_screen:.4f} s, 2π/ωd = {model.damped_period:.4f} s"
         periods[values["m"]] = on_screen
     assert periods[8.0] > 2.5 * periods[1.0], "the heavier mass swings slower on screen"
-
-
-def _vertex(t, y) -> float:
-    """The time of the top of the parabola through three samples."""
-    a, b, _ = np.polyfit(t - t[1], y, 2)
-    return t[1] - b / (2 * a)
 
 
 def check_keyboard(page, root) -> None:
