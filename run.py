@@ -138,6 +138,11 @@ def main(argv: list[str]) -> int:
     if task == "lock":
         return lock(python, extra)
     command = [python, *tasks[task], *(a for a in extra if a != "--quick")]
+    # compiled bytecode (and pytest's rewritten tests) kept under the venv from run to run,
+    # out of the source tree, even where the shell says not to write it: a test run's
+    # processes then compile the package and its tests once, not each
+    os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
+    os.environ["PYTHONPYCACHEPREFIX"] = str(VENV / "pycache")
     if os.name == "posix":  # become the task, so that a signal to run.py reaches it
         os.chdir(ROOT)
         os.execv(python, command)

@@ -27,36 +27,40 @@ def same(expected, actual) -> bool:
     return sympy.cancel(sympy.together(difference)) == 0 or sympy.simplify(difference) == 0
 
 
-def linear_response(A, B, x0, timepts, u=1.0, amplitude=0.0, omega=0.0):
-    """The exact solution of x' = A x + B u(t), x(t0) = x0, on evenly spaced ``timepts``,
-    for the input u(t) = u + amplitude sin(omega t) (rows: the states).
+def linear_response(A, B, x0, timepts, u=1.0, amplitude=0.0, omega=0.0, t0=None):
+    """The exact solution of x' = A x + B u(t), x(t0) = x0, at increasing ``timepts`` (t0:
+    the first of them unless given), for the input u(t) = u + amplitude sin(omega t)
+    (rows: the states).
 
     A reference for the models' responses computed from the differential equation the
     test writes out, not from the model: the input is made by three more states (the
     constant, and a harmonic oscillator for the sine), so the whole z = (x, u,
     amplitude sin(omega t), amplitude cos(omega t)) obeys z' = M z, and each sample is
     the previous one times the matrix exponential expm(M dt), exact to rounding (where
-    a tight-tolerance ODE integration costs seconds)."""
+    a tight-tolerance ODE integration costs seconds).  Evenly spaced samples share one
+    exponential."""
     A = np.atleast_2d(np.asarray(A, dtype=float))
     n = A.shape[0]
     B = np.asarray(B, dtype=float).reshape(n)
     timepts = np.asarray(timepts, dtype=float)
-    dt = timepts[1] - timepts[0]
-    np.testing.assert_allclose(np.diff(timepts), dt, rtol=1e-9)    # evenly spaced
+    t0 = timepts[0] if t0 is None else float(t0)
+    steps = np.diff(np.r_[t0, timepts])
+    assert np.all(steps >= 0), "times before t0 or out of order"
     M = np.zeros((n + 3, n + 3))
     M[:n, :n], M[:n, n], M[:n, n + 1] = A, B, B
     M[n + 1, n + 2], M[n + 2, n + 1] = omega, -omega
-    step = scipy.linalg.expm(M * dt)
+    uniform = len(steps) > 2 and np.allclose(steps[2:], steps[1], rtol=1e-9, atol=0)
+    shared = scipy.linalg.expm(M * steps[1]) if uniform else None
     z = np.empty((len(timepts), n + 3))
-    t0 = timepts[0]
-    z[0] = [*np.asarray(x0, dtype=float).reshape(n), u, amplitude * np.sin(omega * t0),
-            amplitude * np.cos(omega * t0)]
-    for k in range(1, len(timepts)):
-        z[k] = step @ z[k - 1]
+    state = np.array([*np.asarray(x0, dtype=float).reshape(n), u, amplitude * np.sin(omega * t0),
+                      amplitude * np.cos(omega * t0)])
+    for k, dt in enumerate(steps):
+        step = shared if uniform and k >= 1 else scipy.linalg.expm(M * dt)
+        z[k] = state = step @ state
     return z[:, :n].T
 
 
-def affine_response(rhs, x0, timepts):
+def affine_response(rhs, x0, timepts, t0=None):
     """The exact solution of z' = rhs(t, z) for a right-hand side written out by a test
     that is affine in the state with constant inputs, rhs = A z + b: A and b are read
     off it column by column (and the reading checked at another state and time), then
@@ -67,7 +71,7 @@ def affine_response(rhs, x0, timepts):
     probe = np.linspace(0.3, 1.7, n)
     np.testing.assert_allclose(rhs(0.7, probe), A @ probe + b, rtol=1e-12,
                                atol=1e-12 * np.max(np.abs(A @ probe + b)))
-    return linear_response(A, b, x0, timepts)
+    return linear_response(A, b, x0, timepts, t0=t0)
 
 
 def run_node(source: str, payload) -> object:

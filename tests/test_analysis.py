@@ -2,7 +2,8 @@
 
 Independent references used here:
 
-* ``scipy.integrate.solve_ivp`` of the ODE x'' + 2 zeta wn x' + wn^2 x = wn^2;
+* the exact solution (matrix exponential) of the ODE x'' + 2 zeta wn x' + wn^2 x = wn^2,
+  and ``scipy.integrate.solve_ivp``'s event times on the normalized ODE;
 * ``control.step_info`` (python-control's own numerical metrics) on a fine grid;
 * ``control.step_response`` of the transfer function itself, for the closed-form
   step of a general proper first- or second-order ``step_of``;
@@ -14,11 +15,13 @@ Independent references used here:
 
 from __future__ import annotations
 
+import functools
 import math
 
 import control
 import numpy as np
 import pytest
+from helpers import linear_response
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
@@ -71,18 +74,10 @@ def test_classify_damping_refuses_bad_zeta(zeta):
 
 
 def integrate_second_order(wn, zeta, timepts):
-    """x'' + 2 zeta wn x' + wn^2 x = wn^2, x(0) = x'(0) = 0, integrated numerically."""
-    def rhs(_t, state):
-        x, v = state
-        return [v, wn**2 * (1 - x) - 2 * zeta * wn * v]
-
-    def jac(_t, _state):
-        return [[0.0, 1.0], [-wn**2, -2 * zeta * wn]]
-
-    sol = solve_ivp(rhs, (timepts[0], timepts[-1]), [0.0, 0.0], method="Radau", jac=jac,
-                    t_eval=timepts, rtol=1e-11, atol=[1e-13, 1e-13 * wn])
-    assert sol.success
-    return sol.y[0]
+    """x'' + 2 zeta wn x' + wn^2 x = wn^2, x(0) = x'(0) = 0, solved exactly
+    (``helpers.linear_response``: the matrix exponential of the ODE's state matrix)."""
+    A = [[0.0, 1.0], [-wn**2, -2 * zeta * wn]]
+    return linear_response(A, [0.0, wn**2], [0.0, 0.0], timepts)[0]
 
 
 ZETAS = [0.0, 0.2, 0.7, 1.0 - 1e-4, 1.0 - 1e-8, 1.0, 1.0 + 1e-8, 1.0 + 1e-4, 3.0, 200.0]
@@ -244,6 +239,7 @@ def test_undamped_metrics(wn):
     assert metrics.rise_time == pytest.approx(expected_rise, rel=1e-9, abs=0)
 
 
+@functools.cache
 def ode_crossings(zeta, levels, tau_end):
     """Times wn*t at which the integrated normalized ODE x'' + 2 zeta x' + x = 1 crosses levels."""
     def rhs(_tau, state):
@@ -263,7 +259,7 @@ MANY_ZETAS = [0.05, 0.3, 0.7, 0.99, 1.0, 1.3, 4.0]
 @pytest.mark.parametrize("wn", [1e-3, 1.0, 1e9])
 def test_rise_time_matches_ode_event_times(wn, zeta):
     # time scales as 1/wn, so integrate in wn*t and divide by wn
-    at_10, at_90 = ode_crossings(zeta, [0.1, 0.9], tau_end=20 * max(1.0, 2 * zeta))
+    at_10, at_90 = ode_crossings(zeta, (0.1, 0.9), tau_end=20 * max(1.0, 2 * zeta))
     expected = (at_90[0] - at_10[0]) / wn
     assert second_order_metrics(wn, zeta).rise_time == pytest.approx(expected, rel=1e-8, abs=0)
 
@@ -271,7 +267,7 @@ def test_rise_time_matches_ode_event_times(wn, zeta):
 @pytest.mark.parametrize("zeta", MANY_ZETAS)
 @pytest.mark.parametrize("wn", [1e-3, 1.0, 1e9])
 def test_settling_time_is_the_last_ode_band_crossing(wn, zeta):
-    low, high = ode_crossings(zeta, [1 - BAND, 1 + BAND],
+    low, high = ode_crossings(zeta, (1 - BAND, 1 + BAND),
                               tau_end=12 / min(zeta, 1.0) * max(1.0, 2 * zeta))
     expected = max(np.concatenate([low, high])) / wn
     assert second_order_metrics(wn, zeta).settling_time == pytest.approx(expected, rel=1e-8, abs=0)
@@ -357,7 +353,7 @@ def test_first_order_has_no_overshoot():
 
 @pytest.mark.parametrize("tau", [1e-3, 0.5])
 def test_first_order_metrics_match_python_control(tau):
-    info = control.step_info(control.tf([1], [tau, 1]), timepts=np.linspace(0, 8 * tau, 100_001),
+    info = control.step_info(control.tf([1], [tau, 1]), timepts=np.linspace(0, 8 * tau, 20_001),
                              SettlingTimeThreshold=BAND, RiseTimeLimits=(0.1, 0.9))
     metrics = first_order_metrics(tau)
     assert (metrics.rise_time, metrics.settling_time) == pytest.approx(

@@ -1,7 +1,7 @@
 """The DC Motor Model Visualization, driven from Python.
 
-Expected numbers come from a numerical integration (Radau) of the armature and rotor
-equations written out here, and from the chapter's formulas worked by hand.
+Expected numbers come from the exact solution (matrix exponential) of the armature and
+rotor equations written out here, and from the chapter's formulas worked by hand.
 """
 
 import html
@@ -10,7 +10,7 @@ import json
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
+from helpers import affine_response
 
 from ctrlmodels.microsims import DCMotorSimulator, motor_response
 from ctrlmodels.microsims.dc_motor import (B, LA, LOAD_TORQUE, RANGES, ZOOM_TAU_E, live_labels,
@@ -22,27 +22,28 @@ CORNERS = list(itertools.product(RANGES["J"], RANGES["Ra"], RANGES["Kt"]))
 def integrate(V, J, Ra, Kt, timepts, include_La=True, load_time=None):
     """i_a, ω, θ of the motor (Ke = Kt) from rest after a V-volt step at t = 0, with a
     LOAD_TORQUE step at ``load_time``: KVL La di/dt = V - Ra i - Kt ω (or i = (V - Kt ω)/Ra
-    without La) and Newton J dω/dt = Kt i - B ω - τ_L."""
-    def tau_L(t):
-        return LOAD_TORQUE if load_time is not None and t >= load_time else 0.0
+    without La) and Newton J dω/dt = Kt i - B ω - τ_L, solved exactly piece by piece
+    (``helpers.affine_response``)."""
+    def rhs_with(tau_L):
+        def rhs(t, y):
+            i, w, _ = y
+            if not include_La:
+                i = (V - Kt * w) / Ra
+            di = (V - Ra * i - Kt * w) / LA if include_La else 0.0
+            return [di, (Kt * i - B * w - tau_L) / J, w]
+        return rhs
 
-    def rhs(t, y):
-        i, w, _ = y
-        if not include_La:
-            i = (V - Kt * w) / Ra
-        di = (V - Ra * i - Kt * w) / LA if include_La else 0.0
-        return [di, (Kt * i - B * w - tau_L(t)) / J, w]
-
-    end = timepts[-1]
-    pieces = [(0, load_time), (load_time, end)] if load_time else [(0, end)]
-    out, y = [], [0.0, 0.0, 0.0]
-    for start, stop in pieces:
-        mask = (timepts >= start) & ((timepts <= stop) if stop == end else (timepts < stop))
-        sol = solve_ivp(rhs, (start, stop), y, t_eval=timepts[mask], method="Radau",
-                        rtol=1e-11, atol=1e-12, dense_output=True)
-        out.append(sol.y)
-        y = sol.sol(stop)
-    i, w, theta = np.hstack(out)
+    timepts = np.asarray(timepts, dtype=float)
+    if load_time is None:
+        y = affine_response(rhs_with(0.0), [0.0, 0.0, 0.0], timepts, t0=0.0)
+    else:
+        before = timepts < load_time
+        head = affine_response(rhs_with(0.0), [0.0, 0.0, 0.0], [*timepts[before], load_time],
+                               t0=0.0)
+        tail = affine_response(rhs_with(LOAD_TORQUE), head[:, -1], timepts[~before],
+                               t0=load_time)
+        y = np.hstack([head[:, :-1], tail])
+    i, w, theta = y
     if not include_La:
         i = (V - Kt * w) / Ra
     return i, w, theta

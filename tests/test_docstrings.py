@@ -20,7 +20,7 @@ DOCUMENTED = [pytest.param(cls, id=f"{module.__name__}.{name}")
               and cls.parameters()]
 
 UNIT = re.compile(r"\[[^\[\]]+\]")
-ureg = pint.UnitRegistry()
+ureg = pint.get_application_registry()
 
 
 def documented_parameters(cls) -> dict[str, str]:

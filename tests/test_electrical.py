@@ -30,7 +30,7 @@ from ctrlmodels.electrical import (
     SeriesRLC,
 )
 
-ureg = pint.UnitRegistry()
+ureg = pint.get_application_registry()
 
 S_POINTS = [1j, 100j, 1.3e3j, 1e5j, -50 + 300j, 2e3 - 10j, 0.5, -3e4 + 1j]
 

@@ -44,7 +44,7 @@ from ctrlmodels.electromechanical import (
     SimplifiedDCMotor,
 )
 
-ureg = pint.UnitRegistry()
+ureg = pint.get_application_registry()
 
 S_POINTS = [1j, 30j, 1e3j, 4e4j, -10 + 200j, -500 + 3e3j, 0.5, 1e5 - 7j]
 

@@ -22,7 +22,7 @@ import sympy
 from ctrlmodels.exercises import (SET_KEYS, Choice, Exercise, ExerciseSet, Feedback, Numeric,
                                   Symbolic, all_sets, exercise_set)
 
-ureg = pint.UnitRegistry()
+ureg = pint.get_application_registry()
 SECTION_KEYS = [key for key in SET_KEYS if key != "12-self-check"]
 EXERCISES = [pytest.param(s.key, e.key, id=f"{s.key}/{e.key}") for s in all_sets() for e in s]
 NUMERIC = [p for p in EXERCISES if isinstance(exercise_set(p.values[0])[p.values[1]].checker,

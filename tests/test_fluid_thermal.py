@@ -36,7 +36,7 @@ from ctrlmodels import fluid
 from ctrlmodels.fluid import LiquidTank, TurbulentTank
 from ctrlmodels.thermal import ThermalMass
 
-ureg = pint.UnitRegistry()
+ureg = pint.get_application_registry()
 
 S_POINTS = [1j, 4j, 0.3 + 2j, -1 + 4.5j, 30j, -7 + 0.5j, 0.5, 100 - 3j, 1e-3j, -0.02 + 0.01j]
 

@@ -39,7 +39,7 @@ from ctrlmodels.electrical import Impedance, OpAmpPID, SeriesRLC
 from ctrlmodels.electromechanical import DCMotor
 from ctrlmodels.mechanical import GearTrain, MassSpringDamper, Pendulum, RotationalSystem
 
-ureg = pint.UnitRegistry()
+ureg = pint.get_application_registry()
 
 MODULES = [electrical, mechanical, electromechanical, fluid, thermal]
 MODEL_CLASSES = [cls for module in MODULES

@@ -1,9 +1,9 @@
 """The RLC Circuit Response Explorer from Python: its reference response and the widget.
 
-Expected numbers come from the chapter's closed forms written out here and from a
-numerical integration of the circuit's differential equation.  What the browser draws
-is checked against the same reference in tests/browser (microsims/rlc.py) and
-tests/test_browser_physics.py.
+Expected numbers come from the chapter's closed forms written out here and from the
+exact solution (matrix exponential) of the circuit's differential equation.  What the
+browser draws is checked against the same reference in tests/browser (microsims/rlc.py)
+and tests/test_browser_physics.py.
 """
 
 import base64
@@ -16,8 +16,8 @@ import re
 
 import numpy as np
 import pytest
+from helpers import linear_response
 from PIL import Image
-from scipy.integrate import solve_ivp
 
 from ctrlmodels import SeriesRLC
 from ctrlmodels.microsims import RLCExplorer, rlc_step_response
@@ -32,13 +32,10 @@ def closed_form(R, L, C):
 
 
 def integrate_rlc(R, L, C, timepts):
-    """v_C of L C v'' + R C v' + v = 1 (unit step), from rest."""
-    def rhs(t, y):
-        v, dv = y
-        return [dv, (1 - v - R * C * dv) / (L * C)]
-    sol = solve_ivp(rhs, (0, timepts[-1]), [0, 0], t_eval=timepts, method="Radau",
-                    rtol=1e-10, atol=1e-12)
-    return sol.y[0]
+    """v_C of L C v'' + R C v' + v = 1 (unit step), from rest, solved exactly
+    (``helpers.linear_response``) at increasing ``timepts`` from t = 0."""
+    A = [[0.0, 1.0], [-1 / (L * C), -R / L]]
+    return linear_response(A, [0.0, 1 / (L * C)], [0.0, 0.0], timepts, t0=0.0)[0]
 
 
 @pytest.mark.parametrize("R, L, C", CORNERS)

@@ -7,7 +7,7 @@ import pytest
 
 from ctrlmodels import MassSpringDamper, SeriesRLC
 
-u = pint.UnitRegistry()
+u = pint.get_application_registry()
 
 
 def test_hertz_is_refused_for_an_angular_frequency():
