@@ -143,6 +143,12 @@ def main(argv: list[str]) -> int:
     # processes then compile the package and its tests once, not each
     os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
     os.environ["PYTHONPYCACHEPREFIX"] = str(VENV / "pycache")
+    if task == "test":
+        # one BLAS thread per process: the tests already use every core (pytest-xdist),
+        # and on the models' few-by-few matrices more threads only wait on each other
+        # (a DC motor response: 47 ms with a thread per core under load, 7 ms with one)
+        for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+            os.environ.setdefault(name, "1")
     if os.name == "posix":  # become the task, so that a signal to run.py reaches it
         os.chdir(ROOT)
         os.execv(python, command)

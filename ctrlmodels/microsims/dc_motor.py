@@ -14,6 +14,7 @@ Three layers, each testable without a browser:
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import re
 import types
 
@@ -123,12 +124,25 @@ class MotorResponse:
                 "P_elec": float(power["electrical"]), "P_mech": float(power["converted"])}
 
 
+def _held(Phi, drive, x0, count: int) -> np.ndarray:
+    """``count`` states x[k + 1] = Phi x[k] + drive from x[0] = x0, one row each, by
+    doubling: x[k + m] = Phi^m x[k] + z[m], z[m] the states' zero-state part at m (a
+    dozen matrix products where stepping one sample at a time takes hundreds)."""
+    states, power, zero_state = x0[np.newaxis, :], Phi, drive
+    while len(states) < count:
+        states = np.vstack([states, states @ power.T + zero_state])
+        zero_state = power @ zero_state + zero_state
+        power = power @ power
+    return states[:count]
+
+
 def _run(ss, inputs: np.ndarray, h: float):
     """States and outputs at t = k·h from rest, input row k held over [t_k, t_k+1)."""
     Phi, Gamma = _discretize(ss.A, ss.B, h)
     x = np.zeros((len(inputs), ss.A.shape[0]))
-    for k in range(len(inputs) - 1):
-        x[k + 1] = Phi @ x[k] + Gamma @ inputs[k]
+    changes = np.flatnonzero(np.any(np.diff(inputs, axis=0) != 0, axis=1)) + 1
+    for start, stop in itertools.pairwise([0, *changes, len(inputs) - 1]):
+        x[start:stop + 1] = _held(Phi, Gamma @ inputs[start], x[start], stop - start + 1)
     y = x @ ss.C.T + inputs @ ss.D.T
     return x, dict(zip(OUTPUTS, y.T, strict=True))
 
