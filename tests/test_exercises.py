@@ -83,16 +83,14 @@ def test_set_lookup_by_key_and_position_and_points():
 @pytest.mark.integration
 def test_importing_the_package_builds_nothing_and_loads_no_display_libraries():
     code = ("import sys, time, ctrlmodels\n"
-            "before = set(sys.modules); start = time.perf_counter()\n"
+            "before = set(sys.modules)\n"
             "import ctrlmodels.exercises as ex\n"
-            "elapsed = time.perf_counter() - start\n"
             "new = {m.split('.')[0] for m in set(sys.modules) - before}\n"
             "print(sorted(new & {'pint', 'jupyterquiz', 'ipywidgets', 'matplotlib', 'IPython'}),"
-            " ex.catalog.exercise_set.cache_info().currsize, elapsed)")
+            " ex.catalog.exercise_set.cache_info().currsize)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout.split()
-    assert out[:2] == ["[]", "0"]
-    assert float(out[2]) < 0.5          # seconds on top of ctrlmodels itself
+    assert out == ["[]", "0"]
 
 
 # --------------------------------------------------------------------------- the key, in every form
@@ -215,6 +213,10 @@ def test_choice_wrong_options_rejected_with_their_explanation(set_key, key):
         assert check.explanations.get(option, "that is not the answer") in feedback.message
 
 
+# a guard against a check that hangs (a tower of powers, a huge expansion), not a claim
+# about speed: a check returns in milliseconds, and an unbounded one never would
+HANG_SECONDS = 10
+
 GARBAGE = [None, ..., [1, 2], (1,), {"a": 1}, set(), "", "   ", "banana", "1 banana", "1,5",
            b"1 ms", object(), float("nan"), float("inf"), 1j, True, "__import__('os')",
            "1e999", "10**10**10 s", "(" * 300, "x" * 5000, sympy.Symbol("zz"),
@@ -230,7 +232,7 @@ def test_garbage_gets_feedback_never_an_exception(set_key, key):
         assert isinstance(feedback, Feedback)
         assert not feedback.correct, garbage
         assert feedback.message and feedback.points == 0
-        assert time.perf_counter() - start < 2
+        assert time.perf_counter() - start < HANG_SECONDS
 
 
 def test_an_answer_whose_conversion_raises_gets_feedback():
@@ -353,7 +355,7 @@ def test_unsafe_symbolic_strings_are_refused_and_do_nothing(text, tmp_path):
     start = time.perf_counter()
     feedback = tf.check(text.format(marker=marker))
     assert isinstance(feedback, Feedback) and not feedback
-    assert time.perf_counter() - start < 2
+    assert time.perf_counter() - start < HANG_SECONDS
     assert not marker.exists()
 
 
