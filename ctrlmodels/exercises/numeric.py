@@ -266,7 +266,10 @@ but the answer is asked in ms.
         dimension = target.dimensionality
         frequency_like = dimension in ({"[time]": -1}, {"[time]": 1}) \
             or _units.has_radian(target) or _units.has_cycles(target)
-        angle_like = _units.has_radian(target) or _units.has_degree(target)
+        # 180/π means degrees for radians only where the answer is an angle (rad, °):
+        # for a pole or a frequency in rad/s it means nothing.
+        angle_like = ((_units.has_radian(target) or _units.has_degree(target))
+                      and target.dimensionality == {})
         if frequency_like and (near(1 / TWO_PI) or near(TWO_PI)):
             if near(1 / TWO_PI) and _units.has_radian(target):
                 return (f"off by a factor 2π: that looks like the frequency in Hz (cycles per "
