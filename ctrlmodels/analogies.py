@@ -194,3 +194,128 @@ def _tex(name: str) -> str:
     head = {"omega": r"\omega", "theta": r"\theta", "tau": r"\tau", "lambda": r"\lambda"}.get(
         head, head)
     return f"{head}_{{{tail}}}" if tail else head
+
+
+# ---------------------------------------------------------------- the laws side by side
+
+def _law_tex(expr) -> str:
+    """An equation of signals as LaTeX, with the ``(t)`` of each signal dropped."""
+    import sympy
+
+    return sympy.latex(expr).replace(r"{\left(t \right)}", "")
+
+
+def laws_table(models) -> str:
+    """Each model's conservation law and element laws, one row per model, as markdown.
+
+    Parameters
+    ----------
+    models : iterable of LumpedModel subclasses
+        The model classes to list, in order.
+
+    Returns
+    -------
+    str
+        A markdown table with columns model, conservation law, element laws.
+    """
+    rows = ["| model | conservation law | element laws |", "|---|---|---|"]
+    for cls in models:
+        laws = cls.laws()
+        conservation = ", ".join(f"${_law_tex(eq)}$" for eq in laws.conservation_laws)
+        elements = ", ".join(f"${_law_tex(eq)}$" for eq in laws.element_laws)
+        rows.append(f"| {cls.title} | {laws.conservation_name}: {conservation} | {elements} |")
+    return "\n".join(rows)
+
+
+def translate_law(equation, source: type, target: type, analogy: str):
+    """A law of ``source`` rewritten in the signal and parameter names of ``target``.
+
+    Every signal ``a(t)`` becomes its counterpart ``b(t)`` and every parameter
+    its counterpart (or the reciprocal of it), as the correspondence says.
+
+    Examples
+    --------
+    >>> from ctrlmodels import MassSpringDamper, SeriesRLC
+    >>> spring = MassSpringDamper.laws().element_laws[0]
+    >>> translate_law(spring, MassSpringDamper, SeriesRLC, "force-voltage")
+    Eq(v_C(t), q(t)/C)
+    """
+    from .derivation import parameter_symbols, time_signal
+
+    c, backwards = correspondence(source, target, analogy)
+    signals = c.signals if not backwards else {v: k for k, v in c.signals.items()}
+    params = c.parameters.items() if not backwards else \
+        [(t, (s, r)) for s, (t, r) in c.parameters.items()]
+    p_source, p_target = parameter_symbols(source), parameter_symbols(target)
+    names = {time_signal(a): time_signal(b) for a, b in signals.items()}
+    names |= {p_source[a]: 1 / p_target[b] if reciprocal else p_target[b]
+              for a, (b, reciprocal) in params}
+    return equation.subs(names, simultaneous=True)
+
+
+def follows_from(translated, target: type) -> bool:
+    """Whether a translated conservation law is ``target``'s own, up to sign.
+
+    ``target``'s conservation law has each element law put in for the signals
+    that ``translated`` does not name; the two must then agree.
+    """
+    import sympy
+
+    laws = target.laws()
+    used = {f.func.__name__ for f in translated.atoms(sympy.core.function.AppliedUndef)}
+    own = laws.conservation_laws[0]
+    for law in laws.element_laws:
+        if law.lhs.func.__name__ not in used:
+            own = own.subs(law.lhs, law.rhs)
+    e1, e2 = translated.lhs - translated.rhs, own.lhs - own.rhs
+    return sympy.simplify(e1 + e2) == 0 or sympy.simplify(e1 - e2) == 0
+
+
+def law_table(source: type, target: type, analogy: str) -> str:
+    """Every law of ``source`` beside its translation, then ``target``'s own laws.
+
+    Returns
+    -------
+    str
+        Markdown: a table with one row per conservation and element law of
+        ``source`` (kind, the law, the law renamed under ``analogy``), and a
+        line with ``target``'s own element and conservation laws to compare.
+    """
+    laws = source.laws()
+    rows = [f"| law | {source.__name__} | renamed ({analogy}) |", "|---|---|---|"]
+    for kind, group in (("conservation", laws.conservation_laws),
+                        ("element", laws.element_laws)):
+        for eq in group:
+            renamed = translate_law(eq, source, target, analogy)
+            rows.append(f"| {kind} | ${_law_tex(eq)}$ | ${_law_tex(renamed)}$ |")
+    own = "; ".join(f"${_law_tex(eq)}$" for eq in (*target.laws().element_laws,
+                                                    *target.laws().conservation_laws))
+    return "\n".join(rows) + f"\n\n{target.__name__}'s own laws: {own}"
+
+
+def tf_comparison_table(model: LumpedModel, other: LumpedModel, analogy: str) -> str:
+    """For each output of ``model``, its transfer function beside its analog's in ``other``.
+
+    Returns
+    -------
+    str
+        A markdown table: the two transfer functions' names, the numerator
+        and denominator coefficients of ``model``'s, and whether ``other``'s
+        has the same coefficients (to 1e-12 relative).
+    """
+    import numpy as np
+
+    source, target = type(model), type(other)
+    u = model.default_input
+    u_analog = analog_signal(source, target, u, analogy)
+    rows = [f"| {source.__name__} | {target.__name__} | numerator | denominator | identical |",
+            "|---|---|---|---|---|"]
+    for y in model.outputs():
+        y_analog = analog_signal(source, target, y, analogy)
+        (n1, d1), (n2, d2) = model.coefficients(y), other.coefficients(y_analog)
+        same = (len(n1) == len(n2) and len(d1) == len(d2)
+                and bool(np.allclose(n1, n2, rtol=1e-12)) and bool(np.allclose(d1, d2, rtol=1e-12)))
+        rows.append(f"| ${_tex(y)}/{_tex(u)}$ | ${_tex(y_analog)}/{_tex(u_analog)}$ "
+                    f"| {', '.join(f'{c:.4g}' for c in n1)} "
+                    f"| {', '.join(f'{c:.4g}' for c in d1)} | {same} |")
+    return "\n".join(rows)
