@@ -1,0 +1,116 @@
+"""What the schematic pictures contain: teeth, labels, arms, the system boundary."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import pytest  # noqa: E402
+from matplotlib.patches import Circle, FancyArrowPatch, Polygon  # noqa: E402
+
+from ctrlmodels import Lever, drawings  # noqa: E402
+
+
+@pytest.fixture(autouse=True)
+def close_figures():
+    yield
+    plt.close("all")
+
+
+def texts(ax):
+    return [t.get_text() for t in ax.texts]
+
+
+def patch(ax, gid):
+    (found,) = [p for p in ax.patches if p.get_gid() == gid]
+    return found
+
+
+@pytest.mark.parametrize("teeth", [(10, 30), (12, 18)])
+def test_gear_pair_has_one_tooth_per_tooth_and_radii_in_their_ratio(teeth):
+    ax = drawings.gear_pair(teeth=teeth)
+    assert sum(isinstance(p, Polygon) for p in ax.patches) == sum(teeth)
+    small, large = (p for p in ax.patches if isinstance(p, Circle))
+    assert large.radius / small.radius == pytest.approx(teeth[1] / teeth[0], rel=1e-12)
+    # the pitch circles touch: centres one sum of radii apart
+    assert large.center[0] - small.center[0] == pytest.approx(small.radius + large.radius)
+    assert {"$N_1$", "$N_2$", r"$\omega_1,\ \tau_1$", r"$\omega_2,\ \tau_2$"} <= set(texts(ax))
+
+
+def test_gear_pair_turns_the_gears_opposite_ways():
+    ax = drawings.gear_pair()
+    arcs = [p for p in ax.patches if isinstance(p, FancyArrowPatch)]
+    signs = sorted(float(str(p.get_connectionstyle().rad)) for p in arcs)
+    assert signs == [-0.5, 0.5]
+
+
+def test_gear_pair_rejects_too_few_teeth():
+    with pytest.raises(ValueError, match="teeth must be >= 3"):
+        drawings.gear_pair(teeth=(2, 30))
+
+
+def test_two_stage_train_draws_each_gear_twice_its_radius_high_and_meshing():
+    radii = (0.4, 1.2, 0.3, 1.2)
+    ax = drawings.two_stage_gear_train(radii=radii)
+    gears = [patch(ax, f"gear {n}") for n in (1, 2, 3, 4)]
+    assert [g.get_height() for g in gears] == pytest.approx([2 * r for r in radii])
+    centre = [g.get_y() + g.get_height() / 2 for g in gears]
+    assert centre[1] - centre[0] == pytest.approx(radii[0] + radii[1])    # stage a meshes
+    assert centre[2] - centre[3] == pytest.approx(radii[2] + radii[3])    # stage b meshes
+    assert centre[1] == pytest.approx(centre[2])             # gears 2 and 3 share shaft 1
+    assert {"motor", "load", "shaft 0", "shaft 1", "shaft 2", "$N_1$", "$N_4$",
+            "stage a: $N_a = N_2/N_1$", "stage b: $N_b = N_4/N_3$"} <= set(texts(ax))
+
+
+@pytest.mark.parametrize("kind, a, b, effort_x, pushes_down", [
+    ("first", 0.9, 0.1, -0.9, True),         # effort across the fulcrum, pushing down
+    ("second", 1.3, 0.4, 1.3, False),        # load between fulcrum and effort
+    ("third", 0.04, 0.33, 0.04, False)])     # effort between fulcrum and load
+def test_lever_puts_load_effort_and_fulcrum_where_its_class_says(kind, a, b, effort_x,
+                                                                 pushes_down):
+    lever = Lever(a=a, b=b, kind=kind)
+    ax = drawings.lever(lever)
+    load = patch(ax, "load")
+    assert load.get_x() + load.get_width() / 2 == pytest.approx(b)
+    fulcrum_tip = patch(ax, "fulcrum").get_xy()[0]
+    assert fulcrum_tip[0] == 0
+    effort = patch(ax, "effort")
+    (x0, y0), (x1, y1) = effort._posA_posB
+    assert x0 == x1 == pytest.approx(effort_x)
+    assert (y1 < y0) == pushes_down
+    assert {"load", "effort", "$a$", "$b$"} <= set(texts(ax))
+
+
+def test_motor_driven_mass_boundary_holds_the_plant_and_not_the_disturbance():
+    ax = drawings.motor_driven_mass()
+    box = patch(ax, "boundary")
+    assert box.get_linestyle() == "--"
+    x0, y0 = box.get_xy()
+    x1, y1 = x0 + box.get_width(), y0 + box.get_height()
+
+    def inside(x, y):
+        return x0 <= x <= x1 and y0 <= y <= y1
+
+    for gid in ("motor", "gear 1", "gear 2", "pinion", "rack", "mass", "damper"):
+        extent = patch(ax, gid).get_extents().transformed(ax.transData.inverted())
+        assert inside(extent.x0, extent.y0) and inside(extent.x1, extent.y1), gid
+    arrows = {a.get_gid(): a for a in ax.texts if a.get_gid()}
+    assert not inside(*arrows["input"].xyann)                 # the input comes from outside
+    assert inside(*arrows["input"].xy)
+    assert not inside(*arrows["disturbance"].xyann)
+    assert {"input $v_a$", "output $x$", "plant (system boundary)", "$m$", "$b$"} \
+        <= set(texts(ax))
+
+
+def test_mass_spring_damper_labels_its_three_elements_and_the_force():
+    ax = drawings.mass_spring_damper(force="$F$")
+    assert {"spring $k$", "damper $b$", "$m$", "$F$", "$x(t)$"} <= set(texts(ax))
+
+
+def test_analog_trio_labels_each_element_with_its_counterpart():
+    fig = drawings.analog_trio()
+    mech, series, parallel = fig.axes
+    assert {"spring $k$", "damper $b$", "$m$"} <= set(texts(mech))
+    assert {"$R$ ↔ $b$", "$L$ ↔ $m$", "$C$ ↔ $1/k$", "$v_{in}$ ↔ $f$"} <= set(texts(series))
+    assert {"$R$ ↔ $1/b$", "$L$ ↔ $1/k$", "$C$ ↔ $m$", "$i_s$ ↔ $f$"} <= set(texts(parallel))
+    assert "series" in series.get_title() and "parallel" in parallel.get_title()
