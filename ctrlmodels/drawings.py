@@ -17,7 +17,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import Circle, FancyArrowPatch, Polygon, Rectangle
 
-__all__ = ["zigzag", "mass_spring_damper", "gear_pair", "two_stage_gear_train", "lever",
+__all__ = ["REGIME_LINESTYLES", "regime_style", "zigzag", "mass_spring_damper", "gear_pair",
+           "two_stage_gear_train", "lever",
            "motor_driven_mass", "analog_trio"]
 
 FORCE_COLOR = "#d62728"
@@ -370,3 +371,32 @@ def analog_trio():
         ax.set_axis_off()
     fig.tight_layout()
     return fig
+
+
+#: A second cue beside colour for the damping regimes in static plots: the dash
+#: patterns of the RLC explorer's curves (points; underdamped solid).
+REGIME_LINESTYLES = {"overdamped": (0, (7, 3)), "critically damped": (0, (7, 2, 1.5, 2)),
+                     "underdamped": "-", "undamped": (0, (1.5, 2))}
+
+
+def regime_style(damping: str) -> dict:
+    """Colour and line style of a damping regime, as ``plot`` keywords.
+
+    Parameters
+    ----------
+    damping : str
+        "overdamped", "critically damped", "underdamped" or "undamped" (a
+        model's ``damping``).
+
+    Returns
+    -------
+    dict
+        ``{"color": ..., "ls": ...}``: the microsims' colour of the regime and
+        its dash pattern, so that the regimes differ without colour too.
+    """
+    from .microsims import REGIME_COLORS
+
+    if damping not in REGIME_LINESTYLES:
+        raise ValueError(f"damping must be one of {', '.join(REGIME_LINESTYLES)}, "
+                         f"got {damping!r}")
+    return {"color": REGIME_COLORS[damping], "ls": REGIME_LINESTYLES[damping]}

@@ -114,3 +114,18 @@ def test_analog_trio_labels_each_element_with_its_counterpart():
     assert {"$R$ ↔ $b$", "$L$ ↔ $m$", "$C$ ↔ $1/k$", "$v_{in}$ ↔ $f$"} <= set(texts(series))
     assert {"$R$ ↔ $1/b$", "$L$ ↔ $1/k$", "$C$ ↔ $m$", "$i_s$ ↔ $f$"} <= set(texts(parallel))
     assert "series" in series.get_title() and "parallel" in parallel.get_title()
+
+
+def test_each_damping_regime_has_its_own_line_style_beside_its_colour():
+    regimes = ["overdamped", "critically damped", "underdamped", "undamped"]
+    styles = [drawings.regime_style(r) for r in regimes]
+    assert len({str(s["ls"]) for s in styles}) == 4          # told apart without colour
+    assert len({s["color"] for s in styles}) == 4
+    _, ax = plt.subplots()
+    lines = [ax.plot([0, 1], [0, 1], **s)[0] for s in styles]
+    assert len({str(line.get_linestyle()) + str(line._dash_pattern) for line in lines}) == 4
+
+
+def test_regime_style_rejects_an_unknown_regime():
+    with pytest.raises(ValueError, match="damping must be one of"):
+        drawings.regime_style("wobbly")
