@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+import errno
 import fcntl
 import grp
 import json
@@ -35,6 +36,9 @@ FIRST_UID = 61000            # per-slot user ids are taken from here up, if no a
 MAX_SUBMISSION = 20 * 2**20  # bytes
 MAX_OUTPUT = 64 * 2**20      # bytes a submission may write to any one file
 NPROC = 256                  # processes and threads of one submission's user
+INSTALL_BWRAP = ("install it (Debian/Ubuntu: apt-get install bubblewrap; Fedora: dnf install "
+                 "bubblewrap), or pass --unsafe-no-sandbox to run submissions without it, "
+                 "where they can read what the grader's user can and use the network")
 
 
 class SandboxError(RuntimeError):
@@ -126,7 +130,13 @@ class Sandbox:
     jobs : int
         Submissions run at once [-], >= 1; each has a user id of its own.
     use_bwrap : bool, optional
-        Use bubblewrap; default: when ``bwrap`` is installed and works.
+        True: only with bubblewrap (:class:`SandboxError` if it does not work);
+        False: never; default: when ``bwrap`` is installed and works.
+
+    Raises
+    ------
+    SandboxError
+        If no setup asked for can run the interpreter with nbclient and ipykernel.
     """
 
     def __init__(self, jobs: int, use_bwrap: bool | None = None):
@@ -137,12 +147,20 @@ class Sandbox:
             self.slots.put(uid)
         self.base = Path(tempfile.mkdtemp(prefix="ctrlmodels-grade-"))
         self.base.chmod(0o711)   # the users may enter their own homes, not list them
+        if use_bwrap and not shutil.which("bwrap"):
+            self.close()
+            raise SandboxError("bubblewrap (bwrap) is not installed; " + INSTALL_BWRAP)
         wanted = bool(shutil.which("bwrap")) if use_bwrap is None else use_bwrap
-        for self.bwrap in dict.fromkeys([wanted, False]):   # the first setup that works
+        tries = [True] if use_bwrap else dict.fromkeys([wanted, False])
+        for self.bwrap in tries:   # the first setup that works
             for self.python, self.sites in _interpreters():
                 if self._probe():
                     return
         self.close()
+        if use_bwrap:
+            raise SandboxError(
+                "bubblewrap is installed but cannot run a submission here (user namespaces "
+                "disabled, or a python the sandbox user cannot read); " + INSTALL_BWRAP)
         raise SandboxError(
             f"the unprivileged user cannot run {sys.executable} with nbclient and ipykernel "
             "(is it under a directory of mode 700, such as /root?), nor a system python of "
@@ -239,7 +257,8 @@ class Sandbox:
         if not self.bwrap:
             return []
         args = ["bwrap", "--unshare-all", "--die-with-parent", "--new-session",
-                "--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp"]
+                "--hostname", "submission", "--proc", "/proc", "--dev", "/dev",
+                "--tmpfs", "/dev/shm", "--tmpfs", "/tmp", "--tmpfs", "/var/tmp"]
         for top in ("/usr", "/bin", "/sbin", "/lib", "/lib32", "/lib64",
                     "/etc/ld.so.cache", "/etc/fonts", "/etc/localtime"):
             if os.path.islink(top):
@@ -247,11 +266,18 @@ class Sandbox:
             elif os.path.exists(top):
                 args += ["--ro-bind", top, top]
         import ctrlmodels   # its source directory (an editable install points outside the venv)
-        trees = {sys.prefix, os.path.dirname(ctrlmodels.__file__), *self.sites}
+        # of the environment only what Python needs: not its caches (.venv/pycache holds
+        # compiled copies of the whole clone, instructor/ included)
+        trees = {os.path.dirname(ctrlmodels.__file__), *self.sites}
         if self.python == sys.executable:
+            trees |= {os.path.join(sys.prefix, p) for p in ("bin", "lib", "lib64", "pyvenv.cfg")}
             trees.add(sys.base_prefix)
         for tree in sorted(trees):
-            if not tree.startswith("/usr/"):
+            if tree.startswith("/usr/") or not os.path.lexists(tree):
+                continue
+            if os.path.islink(tree):
+                args += ["--symlink", os.readlink(tree), tree]
+            else:
                 args += ["--ro-bind", tree, tree]
         return [*args, "--bind", str(home), str(home), "--chdir", str(home), "--"]
 
@@ -337,24 +363,72 @@ def _exists(lookup, ident: int) -> bool:
     return True
 
 
+KINDS = {stat.S_IFDIR: "a folder", stat.S_IFIFO: "a FIFO (named pipe)",
+         stat.S_IFSOCK: "a socket", stat.S_IFCHR: "a character device",
+         stat.S_IFBLK: "a block device", stat.S_IFLNK: "a symbolic link"}
+
+
 def _copy_submission(source: Path, target: Path) -> str | None:
-    """Copy a regular file of bounded size (never through a symlink); a problem, or None."""
+    """Copy a regular file of bounded size (never through a symlink); a problem, or None.
+
+    The file is opened without following a symlink and without blocking (a
+    FIFO would wait for a writer forever), and refused unless it is a regular file.
+    """
     try:
-        fd = os.open(source, os.O_RDONLY | os.O_NOFOLLOW)
+        fd = os.open(source, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_NOCTTY)
     except OSError as exc:
+        if exc.errno == errno.ELOOP:
+            return "not a regular file but a symbolic link"
         return f"cannot open the file ({exc.strerror})"
+    info = os.fstat(fd)
+    if not stat.S_ISREG(info.st_mode):   # before fdopen, which refuses a folder with an error
+        os.close(fd)
+        return f"not a regular file but {KINDS.get(stat.S_IFMT(info.st_mode), 'of a kind unknown')}"
+    os.set_blocking(fd, True)
     with os.fdopen(fd, "rb") as f:
-        info = os.fstat(f.fileno())
-        if not stat.S_ISREG(info.st_mode):
-            return "not a regular file"
         if info.st_size > MAX_SUBMISSION:
             return f"larger than {MAX_SUBMISSION // 2**20} MB"
         target.write_bytes(f.read(MAX_SUBMISSION + 1))
     return None
 
 
+_INT, _STR, _DICT = (int,), (str,), (dict,)
+# each record's fields and their types; a record with another field, a field missing
+# or of another type is not one the runner writes, and is dropped
+SCHEMA = {"kernel": {"pid": (int, type(None))}, "cell": {"index": _INT},
+          "error": {"index": _INT, "ename": _STR, "evalue": _STR},
+          "answers": {"index": _INT, "answers": _DICT}, "died": {"index": _INT},
+          "stuck": {"index": _INT}, "invalid": {"reason": _STR}, "done": {}}
+
+
+def valid_record(record, nonce: str) -> bool:
+    """Whether ``record`` is one the runner writes: the nonce, a known event, typed fields.
+
+    Examples
+    --------
+    >>> valid_record({"nonce": "n", "event": "cell", "index": 3}, "n")
+    True
+    >>> valid_record({"nonce": "n", "event": "error", "index": "boom"}, "n")
+    False
+    """
+    if not isinstance(record, dict) or record.get("nonce") != nonce:
+        return False
+    fields = SCHEMA.get(record.get("event")) if isinstance(record.get("event"), str) else None
+    if fields is None or set(record) != {"nonce", "event", *fields}:
+        return False
+    for name, types in fields.items():
+        value = record[name]
+        if isinstance(value, bool) or not isinstance(value, types):
+            return False
+        if types is _INT and not 0 <= value < 10**9:
+            return False
+    if record["event"] == "answers":
+        return all(isinstance(k, str) for k in record["answers"])
+    return True
+
+
 def _read_events(path: Path, nonce: str) -> list[dict]:
-    """The runner's JSON records that carry ``nonce``; anything else is ignored."""
+    """The runner's JSON records that carry ``nonce`` and pass :func:`valid_record`."""
     events = []
     with open(path, "rb") as f:
         for line in f:
@@ -364,7 +438,7 @@ def _read_events(path: Path, nonce: str) -> list[dict]:
                 record = json.loads(line)
             except (ValueError, RecursionError):
                 continue
-            if isinstance(record, dict) and record.get("nonce") == nonce:
+            if valid_record(record, nonce):
                 events.append(record)
     return events
 
@@ -374,13 +448,19 @@ def _processes():
     for entry in os.listdir("/proc"):
         if not entry.isdigit():
             continue
-        try:
-            status = Path("/proc", entry, "status").read_text()
+        try:   # bytes: a process may name itself anything, b"\xff\xfe" included
+            status = Path("/proc", entry, "status").read_bytes()
         except OSError:
             continue
-        fields = dict(line.split(":", 1) for line in status.splitlines() if ":" in line)
-        if not fields.get("State", "").strip().startswith("Z"):
-            yield int(entry), int(fields["Uid"].split()[0])
+        state = uid = None
+        for line in status.splitlines():
+            if line.startswith(b"State:"):
+                state = line[6:].strip()
+            elif line.startswith(b"Uid:"):
+                with contextlib.suppress(ValueError, IndexError):
+                    uid = int(line[4:].split()[0])
+        if uid is not None and not (state or b"").startswith(b"Z"):
+            yield int(entry), uid
 
 
 def _kill(proc: subprocess.Popen, uid: int | None, events: list[dict]) -> None:
