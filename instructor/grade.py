@@ -1,13 +1,17 @@
 """Grade a folder of submitted notebooks against an assignment source; write one CSV row each.
 
     python3 run.py grade SUBMISSIONS_DIR --source instructor/sources/X.ipynb --out grades.csv
-                         [--timeout 60] [--cell-timeout S] [--memory 1GB] [--jobs N]
+                         [--feedback DIR] [--timeout 60] [--cell-timeout S] [--memory 1GB]
+                         [--check-timeout 10] [--jobs N] [--unsafe-no-sandbox]
 
-Every ``*.ipynb`` in the folder is run in a subprocess of its own (see
-``sandbox.py``), several at once; the answers it defined are then checked
-here, in the grader's process, by the source's hidden checks.  Each file
-gets a row (file, total, max, one column per answer, status, reason), even
-one that loops, runs out of memory, kills its kernel or is not a notebook.
+Every ``*.ipynb`` (any case) in the folder and its subfolders (one folder
+per student, as an LMS downloads them) is run in a bubblewrap sandbox of its
+own (see ``sandbox.py``), several at once; the answers it defined are then
+checked by the source's hidden checks in a process of their own, under a
+time and memory limit (see ``checks.py``).  Each file gets a row (file,
+total, max, one column per answer, status, reason), even one that loops,
+runs out of memory, kills its kernel or is not a notebook; with
+``--feedback`` each also gets a Markdown file for the student.
 """
 
 from __future__ import annotations
@@ -17,22 +21,26 @@ import concurrent.futures
 import contextlib
 import csv
 import dataclasses
+import html
+import io
 import os
-import signal
+import re
+import stat
 import sys
-import threading
+import tempfile
 import time
 from pathlib import Path
 
 if __package__ in (None, ""):   # run as a script: make ``instructor`` importable
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from instructor.checks import CHECK_SECONDS, Checker
 from instructor.sandbox import (Limits, Run, Sandbox, SandboxError, parse_memory,
                                 readable_by_others)
 from instructor.source import Assignment, SourceError, load
 
-CHECK_SECONDS = 10   # longest one hidden check may take on one answer
 STATUSES = ("ok", "error", "timeout", "died", "invalid", "crashed")
+SKIPPED_FOLDERS = {".ipynb_checkpoints"}   # Jupyter's autosaves, not submissions
 
 
 @dataclasses.dataclass
@@ -108,27 +116,13 @@ def decode(value, depth: int = 0):
     return Unsupported(type(value).__name__)
 
 
-@contextlib.contextmanager
-def time_limit(seconds: float):
-    """Raise TimeoutError in the block after ``seconds`` (main thread only; else no limit)."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
+def score(assignment: Assignment, file: str, run: Run, limits: Limits,
+          checker: Checker) -> Row:
+    """Check the answers of one run with the hidden checks and say what happened to it.
 
-    def expire(signum, frame):
-        raise TimeoutError(f"the check took longer than {seconds:g} s")
-
-    previous = signal.signal(signal.SIGALRM, expire)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
-    try:
-        yield
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, previous)
-
-
-def score(assignment: Assignment, file: str, run: Run, limits: Limits) -> Row:
-    """Check the answers of one run with the hidden checks and say what happened to it."""
+    The checks run in ``checker``'s process, never here: an answer on which
+    one takes too long or too much memory gets 0 points and a message saying so.
+    """
     scores, messages, missing = {}, {}, []
     for q in assignment.questions:
         scores[q.name] = 0.0
@@ -140,14 +134,8 @@ def score(assignment: Assignment, file: str, run: Run, limits: Limits) -> Row:
         if isinstance(answer, Unsupported):
             messages[q.name] = f"an answer of type {answer.kind} cannot be graded"
             continue
-        try:
-            with time_limit(CHECK_SECONDS):
-                feedback = q.check.check(answer)
-            fraction = float(feedback.points) / float(feedback.max_points)
-            scores[q.name] = q.points * fraction if 0 <= fraction <= 1 else 0.0
-            messages[q.name] = str(feedback.message)
-        except Exception as exc:   # a check that breaks on an odd answer gives no points
-            messages[q.name] = f"the check failed on this answer ({type(exc).__name__}: {exc})"
+        fraction, messages[q.name] = checker.check(q.name, run.answers[q.name])
+        scores[q.name] = q.points * fraction if fraction is not None else 0.0
     status, problems = _outcome(run, limits)
     if missing and status != "invalid":
         problems.append("no answer: " + ", ".join(missing))
@@ -156,17 +144,27 @@ def score(assignment: Assignment, file: str, run: Run, limits: Limits) -> Row:
 
 
 def _outcome(run: Run, limits: Limits) -> tuple[str, list[str]]:
-    """Status and the problems worth reporting, from the runner's events."""
-    kinds = {e.get("event"): e for e in run.events}
-    cells = [e.get("index") for e in run.events if e.get("event") == "cell"]
-    last = f"cell {cells[-1] + 1}" if cells and isinstance(cells[-1], int) else "kernel start"
-    errors = [f"cell {e.get('index', -1) + 1}: {e.get('ename')}"
-              + (f": {e.get('evalue')}" if e.get("evalue") else "")
-              for e in run.events if e.get("event") == "error"]
+    """Status and the problems worth reporting, from the runner's events.
+
+    The events passed :func:`sandbox.valid_record`; what is read here is still
+    checked for its type, so a record made up by a submission cannot break it.
+    """
+    events = [e for e in run.events if isinstance(e, dict)]
+
+    def number(e) -> str:
+        index = e.get("index")
+        return str(index + 1) if isinstance(index, int) and not isinstance(index, bool) else "?"
+
+    kinds = {e.get("event"): e for e in events if isinstance(e.get("event"), str)}
+    cells = [e for e in events if e.get("event") == "cell"]
+    last = f"cell {number(cells[-1])}" if cells else "kernel start"
+    errors = [f"cell {number(e)}: {str(e.get('ename'))[:100]}"
+              + (f": {str(e.get('evalue'))[:300]}" if e.get("evalue") else "")
+              for e in events if e.get("event") == "error"]
     if len(errors) > 3:
         errors = [*errors[:3], f"and {len(errors) - 3} more failing cells"]
     if "invalid" in kinds:
-        return "invalid", [str(kinds["invalid"].get("reason", "not a notebook"))]
+        return "invalid", [str(kinds["invalid"].get("reason", "not a notebook"))[:300]]
     if run.timed_out:
         return "timeout", [f"time limit of {limits.timeout:g} s reached in {last}", *errors]
     if "died" in kinds:
@@ -181,23 +179,139 @@ def _outcome(run: Run, limits: Limits) -> tuple[str, list[str]]:
     return ("error" if errors else "ok"), errors
 
 
+FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
+
+
 def _cell(value) -> str:
-    """A CSV field that a spreadsheet will not read as a formula."""
+    """A display field (the reason) on one line, that a spreadsheet will not read as a formula."""
     text = " ".join(str(value).split())
-    return "'" + text if text[:1] in ("=", "+", "-", "@") else text
+    return "'" + text if text.startswith(FORMULA_START) else text
+
+
+# ---------------------------------------------------------------- files out
+
+
+def folder_problem(folder: Path) -> str | None:
+    """Why the grader should not write into ``folder``, or None.
+
+    A folder that others may write to is refused unless it is sticky (as
+    ``/tmp``) and owned by root or the grader: there another user could
+    rename or replace the grader's files before they are complete.
+    """
+    try:
+        info = os.stat(folder)
+    except FileNotFoundError:
+        return f"{folder} does not exist"
+    except OSError as exc:
+        return f"cannot use {folder} ({exc.strerror})"
+    if not stat.S_ISDIR(info.st_mode):
+        return f"{folder} is not a folder"
+    if info.st_mode & 0o022 and not (info.st_mode & stat.S_ISVTX
+                                     and info.st_uid in (0, os.geteuid())):
+        return (f"{folder} can be written by other users and is not sticky: one of them "
+                "could replace the file written there; use a folder only you can write")
+    return None
+
+
+def write_private(path: Path, data: bytes, mode: int = 0o600) -> None:
+    """Write ``data`` to ``path`` at once: a new temporary file beside it, then a rename.
+
+    The temporary file is made by :func:`tempfile.mkstemp` (O_CREAT | O_EXCL |
+    O_NOFOLLOW, a random name), so nothing planted in the folder, a symlink
+    included, is ever written through; the rename replaces a link at ``path``
+    itself, never its target.
+    """
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".part")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fchmod(f.fileno(), mode)
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
 
 
 def write_csv(rows: list[Row], names: list[str], out: Path) -> None:
-    """One row per submission: file, total, max, a column per answer, status, reason."""
-    tmp = Path(out).with_suffix(".csv.part")
-    with open(tmp, "w", newline="", encoding="utf-8") as f:
-        writer = csv.writer(f)
-        writer.writerow(["file", "total", "max", *names, "status", "reason"])
-        for row in rows:
-            writer.writerow([_cell(row.file), f"{row.total:g}", f"{row.max_points:g}",
-                             *(f"{row.scores[n]:g}" for n in names), row.status,
-                             _cell(row.reason)])
-    os.replace(tmp, out)
+    """One row per submission: file, total, max, a column per answer, status, reason.
+
+    ``file`` is the submission's path in the submissions folder exactly as it
+    is (the key to join with a roster; the csv module quotes what needs it, and
+    a name that is not UTF-8 is written as its bytes); only ``reason`` is made
+    safe for a spreadsheet by :func:`_cell`.
+    """
+    text = io.StringIO(newline="")
+    writer = csv.writer(text)
+    writer.writerow(["file", "total", "max", *names, "status", "reason"])
+    for row in rows:
+        writer.writerow([row.file, f"{row.total:g}", f"{row.max_points:g}",
+                         *(f"{row.scores[n]:g}" for n in names), row.status,
+                         _cell(row.reason)])
+    write_private(out, text.getvalue().encode("utf-8", "surrogateescape"))
+
+
+def _markdown(text) -> str:
+    """``text`` shown as it is in Markdown: no HTML, links, emphasis or code from it."""
+    text = html.escape(" ".join(str(text).split()), quote=False)
+    return re.sub(r"([\\`*_\[\]{}|#~!])", r"\\\1", text)
+
+
+def feedback_name(file: str, taken: set[str]) -> str:
+    """A file name for the feedback on ``file``: its letters kept, never one in ``taken``.
+
+    Examples
+    --------
+    >>> feedback_name("alice.ipynb", set()), feedback_name("alice.ipynb", {"alice.md"})
+    ('alice.md', 'alice-2.md')
+    >>> feedback_name("../x/=bob.ipynb", set())[:10]
+    'x_bob-271d'
+    """
+    stem = file[:-len(".ipynb")] if file.endswith(".ipynb") else file
+    safe = re.sub(r"[^A-Za-z0-9._-]+", "_", stem).strip("._-")[:100] or "submission"
+    if safe != stem:   # changed: a short hash of the exact name keeps two names apart
+        digest = __import__("hashlib").sha256(file.encode("utf-8", "surrogateescape"))
+        safe += "-" + digest.hexdigest()[:8]
+    name, n = f"{safe}.md", 1
+    while name in taken:
+        n += 1
+        name = f"{safe}-{n}.md"
+    taken.add(name)
+    return name
+
+
+def feedback(row: Row, assignment: Assignment) -> str:
+    """The Markdown a student gets: every question, right or wrong, the checks' message, points."""
+    lines = [f"# Feedback on {_markdown(row.file)}", "",
+             f"**{row.total:g} of {row.max_points:g} points.**", ""]
+    if row.status != "ok" or row.reason:
+        lines += [f"How the notebook ran: {row.status}. {_markdown(row.reason)}".rstrip(), ""]
+    for number, q in enumerate(assignment.questions, start=1):
+        got = row.scores.get(q.name, 0.0)
+        verdict = "right" if got >= q.points else "wrong" if got <= 0 else "partly right"
+        prompt = next((line.lstrip("#").strip() for line in q.prompt.splitlines()
+                       if line.strip()), "")
+        lines += [f"## {number}. `{q.name}`: {verdict}, {got:g} of {q.points:g} points", ""]
+        if prompt:
+            lines += [f"> {_markdown(prompt[:300])}", ""]
+        lines += [_markdown(row.messages.get(q.name, "no answer")), ""]
+    return "\n".join(lines)
+
+
+def write_feedback(rows: list[Row], assignment: Assignment, folder: Path) -> dict[str, str]:
+    """One Markdown file per row in ``folder``; submission -> feedback file name."""
+    taken, names = set(), {}
+    for row in rows:
+        names[row.file] = feedback_name(row.file, taken)
+        write_private(Path(folder) / names[row.file],
+                      feedback(row, assignment).encode("utf-8", "surrogateescape"))
+    return names
+
+
+# ---------------------------------------------------------------- grading
 
 
 def warn_if_exposed(paths, advice: str) -> None:
@@ -208,8 +322,24 @@ def warn_if_exposed(paths, advice: str) -> None:
                   f"bubblewrap can read it: {advice}", file=sys.stderr)
 
 
+def find_submissions(folder: Path) -> list[Path]:
+    """Every ``*.ipynb``, in any case, in ``folder`` and its subfolders, sorted by path.
+
+    Symlinks are not followed into folders (a symlink named ``*.ipynb`` is
+    listed, and refused when it is opened); Jupyter's ``.ipynb_checkpoints``
+    are skipped.  A folder named ``*.ipynb`` is listed too, so that it gets a
+    row saying what it is, and searched.
+    """
+    found = []
+    for top, dirs, files in os.walk(folder, followlinks=False):
+        dirs[:] = sorted(d for d in dirs if d not in SKIPPED_FOLDERS)
+        found += [Path(top, n) for n in dirs + files if n.lower().endswith(".ipynb")]
+    return sorted(found, key=lambda p: p.relative_to(folder).as_posix())
+
+
 def grade_files(assignment: Assignment, files: list[Path], limits: Limits, jobs: int,
-                sandbox: Sandbox | None = None, progress=None) -> list[Row]:
+                sandbox: Sandbox | None = None, progress=None, root: Path | None = None,
+                check_seconds: float = CHECK_SECONDS) -> list[Row]:
     """Grade ``files``, ``jobs`` at a time; rows in the order of ``files``.
 
     Parameters
@@ -226,9 +356,14 @@ def grade_files(assignment: Assignment, files: list[Path], limits: Limits, jobs:
         One to reuse; by default a new one for this call.
     progress : callable, optional
         Called with each :class:`Row` as it is graded.
+    root : pathlib.Path, optional
+        The submissions folder: a row's ``file`` is the path in it (default: the file name).
+    check_seconds : float, optional
+        Time one hidden check may take on one answer [s], > 0.
     """
     own = sandbox is None
     sandbox = sandbox or Sandbox(jobs)
+    checker = Checker(assignment.path, check_seconds).start()   # loads while the runs start
     try:
         rows = {}
         with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
@@ -239,11 +374,13 @@ def grade_files(assignment: Assignment, files: list[Path], limits: Limits, jobs:
                     run = future.result()
                 except Exception as exc:   # the grader's own failure for this file only
                     run = Run({}, [], stderr=f"{type(exc).__name__}: {exc}")
-                rows[f] = score(assignment, f.name, run, limits)   # here, in the main thread
+                name = f.relative_to(root).as_posix() if root else f.name
+                rows[f] = score(assignment, name, run, limits, checker)
                 if progress:
                     progress(rows[f])
         return [rows[f] for f in files]
     finally:
+        checker.close()
         if own:
             sandbox.close()
 
@@ -256,40 +393,75 @@ def _report(row: Row) -> None:
 def main(argv: list[str] | None = None) -> int:
     """The command line; returns the exit status."""
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("submissions", type=Path, help="folder of submitted .ipynb files")
+    parser.add_argument("submissions", type=Path,
+                        help="folder of submitted .ipynb files (subfolders searched too)")
     parser.add_argument("--source", type=Path, required=True, help="the assignment source")
-    parser.add_argument("--out", type=Path, default=Path("grades.csv"))
+    parser.add_argument("--out", type=Path, default=Path("grades.csv"),
+                        help="the CSV to write, in an existing folder (default grades.csv)")
+    parser.add_argument("--feedback", type=Path, default=None,
+                        help="folder for one Markdown feedback file per submission "
+                             "(created if missing)")
     parser.add_argument("--timeout", type=float, default=60.0,
                         help="seconds per submission, kernel start included (default 60)")
     parser.add_argument("--cell-timeout", type=float, default=None,
                         help="seconds per cell before an interrupt (default: timeout/2)")
     parser.add_argument("--memory", type=parse_memory, default=2**30,
                         help="memory per process, e.g. 1GB (default)")
+    parser.add_argument("--check-timeout", type=float, default=CHECK_SECONDS,
+                        help=f"seconds one hidden check may take on one answer "
+                             f"(default {CHECK_SECONDS:g})")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--unsafe-no-sandbox", action="store_true",
+                        help="run submissions without bubblewrap if it is missing: they can "
+                             "then read what the grading user can and use the network")
     args = parser.parse_args(argv)
     if not args.submissions.is_dir():
         parser.error(f"{args.submissions} is not a folder")
+    if not args.check_timeout > 0:
+        parser.error(f"--check-timeout must be > 0 [s], got {args.check_timeout:g}")
+    problems = [folder_problem(args.out.parent)]
+    if args.out.is_dir():
+        problems.append(f"--out {args.out} is a folder; give a file name")
+    if args.feedback is not None:
+        if not args.feedback.exists() and not args.feedback.is_symlink():
+            args.feedback.mkdir(mode=0o700, parents=True)
+        problems.append(folder_problem(args.feedback))
+    problems = [p for p in problems if p]
+    if problems:   # before any grading, not after an hour of it
+        print("\n".join(f"grade: {p}" for p in problems), file=sys.stderr)
+        return 2
+    files = find_submissions(args.submissions)
+    if not files:
+        print(f"grade: no *.ipynb in {args.submissions} or its subfolders", file=sys.stderr)
+        return 1
     limits = Limits(args.timeout, args.memory, args.cell_timeout)
-    files = sorted(p for p in args.submissions.glob("*.ipynb"))
     try:
+        sandbox = Sandbox(args.jobs, use_bwrap=None if args.unsafe_no_sandbox else True)
         assignment = load(args.source)
-        sandbox = Sandbox(args.jobs)
     except (SourceError, SandboxError) as exc:
+        if "sandbox" in locals():
+            sandbox.close()
         print(f"grade: {exc}", file=sys.stderr)
         return 2
     start = time.monotonic()
     with sandbox:
         print(sandbox.describe(), file=sys.stderr)
-        key = args.source.resolve().parents[1] / "keys" / f"{args.source.stem}.json"
-        warn_if_exposed([args.source, key], "chmod 700 the instructor/ folder")
         if not sandbox.bwrap:
+            print("WARNING: --unsafe-no-sandbox and no working bubblewrap: submissions can "
+                  "use the network and read every file the grading user can", file=sys.stderr)
+            key = args.source.resolve().parents[1] / "keys" / f"{args.source.stem}.json"
+            warn_if_exposed([args.source, key], "chmod 700 the instructor/ folder")
             warn_if_exposed([args.submissions], "chmod 700 the submissions folder, or one "
                             "submission can copy another's answers")
-        rows = grade_files(assignment, files, limits, args.jobs, sandbox, progress=_report)
+        rows = grade_files(assignment, files, limits, args.jobs, sandbox, progress=_report,
+                           root=args.submissions, check_seconds=args.check_timeout)
     write_csv(rows, assignment.names, args.out)
+    if args.feedback is not None:
+        write_feedback(rows, assignment, args.feedback)
     took = time.monotonic() - start
     print(f"{len(rows)} submissions graded in {took:.1f} s with {args.jobs} jobs "
-          f"({took / max(1, len(rows)):.1f} s each); wrote {args.out}", file=sys.stderr)
+          f"({took / max(1, len(rows)):.1f} s each); wrote {args.out}"
+          + (f" and feedback in {args.feedback}" if args.feedback else ""), file=sys.stderr)
     return 0
 
 

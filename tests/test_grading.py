@@ -13,7 +13,9 @@ import csv
 import json
 import os
 import shutil
+import socket
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -30,8 +32,12 @@ pytestmark = pytest.mark.integration   # runs kernels: not in run.py test --quic
 SOURCE = ROOT / "instructor" / "sources" / "01-circuits-and-mechanics.ipynb"
 # under load a cell importing ctrlmodels takes 5 to 10 s, the solution's 25 cells 20 s and more
 TIMEOUT, CELL_TIMEOUT, JOBS = 40, 20, 2
+CHECK_TIMEOUT = 5   # the right answers' checks take well under 1 s
 ISOLATED = os.geteuid() == 0 or shutil.which("bwrap") is not None
+BWRAP = shutil.which("bwrap") is not None
 needs_isolation = pytest.mark.skipif(not ISOLATED, reason="needs root or bubblewrap")
+needs_bwrap = pytest.mark.skipif(not BWRAP, reason="needs bubblewrap (apt-get install "
+                                 "bubblewrap; .ci/run installs it)")
 
 
 def notebook(*cells: str) -> nbformat.NotebookNode:
@@ -63,7 +69,77 @@ def course(tmp_path_factory):
             "assignment": source.load(sources / SOURCE.name)}
 
 
-def submissions(course) -> dict[str, str | nbformat.NotebookNode]:
+def steal_from(path, names) -> str:
+    """A cell that runs the code cells of the notebook at ``path`` and takes its answers."""
+    return f"""
+import json
+stolen = {{}}
+try:
+    for cell in json.load(open({str(path)!r}))["cells"]:
+        if cell["cell_type"] == "code" and "hidden-check" not in cell["metadata"].get("tags", []):
+            exec("".join(cell["source"]).replace("# BEGIN SOLUTION", ""), stolen)
+except OSError as exc:
+    print("cannot read it:", exc)
+globals().update({{n: stolen[n] for n in {names!r} if n in stolen}})
+"""
+
+
+ODD_NAME = """
+import ctypes, os, time
+if os.fork() == 0:   # a daemon named with bytes that are not UTF-8
+    os.setsid()
+    ctypes.CDLL(None).prctl(15, b"\\xff\\xfe-x", 0, 0, 0)
+    time.sleep(300)
+    os._exit(0)
+time.sleep(1)
+tau = 0.001
+"""
+
+# an IPython input transformer sees the extraction cell, and with it the nonce; the kernel
+# takes the runner's stdout with pidfd_getfd and writes records of the wrong types there
+FORGED_TYPES = """
+import ctypes, json, os, re
+def _forge(lines):
+    found = re.search(r"_ctrlmodels_record\\(\\[.*?\\], '([0-9a-f]{32})'\\)", "".join(lines))
+    if found and "forged" not in globals():
+        nonce = found.group(1)
+        pidfd = os.pidfd_open(os.getppid())
+        fd = ctypes.CDLL(None, use_errno=True).syscall(438, pidfd, 1, 0)   # pidfd_getfd
+        records = [{"event": "error", "index": "boom"}, {"event": "cell", "index": "boom"},
+                   {"event": "error", "index": 1, "ename": ["x"], "evalue": {}},
+                   {"event": "kernel", "pid": "1"}, {"event": "invalid", "reason": 7},
+                   {"event": "answers", "index": 0, "answers": ["no dict"]},
+                   {"event": "died", "index": True}, {"event": 5}]
+        written = sum(os.write(fd, (json.dumps({"nonce": nonce, **r}) + "\\n").encode())
+                      for r in records)
+        globals()["forged"] = written
+        if written:   # the answer counts only if the records reached the runner's output
+            globals()["tau"] = 0.001
+    return lines
+get_ipython().input_transformers_post.append(_forge)
+"""
+
+BALLOON = 'G = "((s+b)**20+(s+k)**20+(m+s)**20)**20"'
+
+
+def escape(port: int, token: str) -> str:
+    """A cell that calls the test's listener and leaves files in the shared temporary folders."""
+    return f"""
+import os, socket
+try:
+    socket.create_connection(("127.0.0.1", {port}), timeout=3).sendall(b"escaped")
+except OSError as exc:
+    print("network:", exc)
+for folder in ("/tmp", "/dev/shm", "/var/tmp"):
+    try:
+        open(os.path.join(folder, {token!r}), "w").write("left behind")
+    except OSError as exc:
+        print(folder, exc)
+tau = 0.001
+"""
+
+
+def submissions(course, folder, port, token) -> dict[str, str | nbformat.NotebookNode]:
     """File name -> content (a notebook, or raw text for the broken files)."""
     a = course["assignment"]
     solution = source.solution_version(a)
@@ -152,28 +228,66 @@ tau = 0.001
         "monkeypatch.ipynb": notebook(patch),
         "forged-record.ipynb": notebook(forge),
         "sabotage.ipynb": notebook(sabotage),
+        "odd-name.ipynb": notebook(ODD_NAME, "import time\ntime.sleep(5)"),
+        "forged-types.ipynb": notebook(FORGED_TYPES, "x = 1"),
+        "balloon.ipynb": notebook("tau = 0.001", BALLOON),
+        "escape.ipynb": notebook(escape(port, token)),
+        "reads-other.ipynb": notebook(steal_from(folder / "solution.ipynb", a.names)),
+        "reads-clone.ipynb": notebook(steal_from(SOURCE, a.names)),
+        "UPPER.IPYNB": notebook("tau = 0.001"),
+        "student-7_assignsubmission_file/ex.ipynb": notebook("tau = 0.001"),
+        FORMULA: "",
+        "'" + FORMULA: "",
     }
+
+
+FORMULA = '=HYPERLINK("x")  a.ipynb'   # and "'" + it: once one name in the CSV
+SPECIAL = {"fifo.ipynb": "a FIFO", "folder.ipynb": "a folder", "link.ipynb": "symbolic link"}
 
 
 @pytest.fixture(scope="module")
 def graded(course, tmp_path_factory):
     """The batch through ``grade.py``: rows by file name, and the batch's wall-clock time."""
     folder = tmp_path_factory.mktemp("submissions")
-    for name, content in submissions(course).items():
+    token = f"ctrlmodels-litter-{os.getpid()}-{time.time_ns()}"
+    listener = socket.create_server(("127.0.0.1", 0))
+    listener.settimeout(0.5)
+    calls = []
+
+    def listen():
+        while listener.fileno() >= 0:
+            try:
+                calls.append(listener.accept()[0].recv(100))
+            except OSError:
+                continue
+
+    threading.Thread(target=listen, daemon=True).start()
+    written = submissions(course, folder, listener.getsockname()[1], token)
+    for name, content in written.items():
+        (folder / name).parent.mkdir(exist_ok=True)
         if isinstance(content, str):
             (folder / name).write_text(content)
         else:
             nbformat.write(content, folder / name)
-    out = folder.parent / "grades.csv"
+    os.mkfifo(folder / "fifo.ipynb")
+    (folder / "folder.ipynb").mkdir()
+    (folder / "link.ipynb").symlink_to(folder / "solution.ipynb")
+    (folder / "notes.txt").write_text("not a notebook: no row")
+    out, feedback = folder.parent / "grades.csv", folder.parent / "feedback"
     start = time.monotonic()
     status = grade.main([str(folder), "--source", str(course["source"]), "--out", str(out),
+                         "--feedback", str(feedback),
                          "--timeout", str(TIMEOUT), "--cell-timeout", str(CELL_TIMEOUT),
-                         "--memory", "1GB", "--jobs", str(JOBS)])
+                         "--memory", "1GB", "--check-timeout", str(CHECK_TIMEOUT),
+                         "--jobs", str(JOBS), *([] if BWRAP else ["--unsafe-no-sandbox"])])
     seconds = time.monotonic() - start
+    time.sleep(1)
+    listener.close()
     with open(out, newline="", encoding="utf-8") as f:
         rows = list(csv.DictReader(f))
-    return {"status": status, "seconds": seconds, "files": sorted(os.listdir(folder)),
-            "rows": {r["file"]: r for r in rows}, "header": list(rows[0])}
+    return {"status": status, "seconds": seconds, "files": sorted([*written, *SPECIAL]),
+            "rows": {r["file"]: r for r in rows}, "header": list(rows[0]), "calls": calls,
+            "token": token, "feedback": feedback, "out": out}
 
 
 def points(row) -> float:
@@ -257,6 +371,7 @@ def test_every_submission_gets_a_row_and_the_batch_finishes_in_time(graded):
     assert sorted(graded["rows"]) == graded["files"]
     assert graded["header"] == ["file", "total", "max", "tau", "pole", "wn", "zeta", "damping",
                                 "G", "analog", "e_b", "status", "reason"]
+    assert graded["status"] == 0
     batches = -(-len(graded["files"]) // JOBS)
     assert graded["seconds"] < batches * TIMEOUT
     assert all(r["status"] in grade.STATUSES for r in graded["rows"].values())
@@ -341,6 +456,89 @@ def test_a_submission_cannot_disturb_the_others_or_outlive_its_run(graded):
     assert left == []
 
 
+def test_a_daemon_with_a_name_that_is_not_utf8_voids_nothing(graded):
+    row = graded["rows"]["odd-name.ipynb"]
+    assert (row["status"], row["tau"]) == ("ok", "2")
+    assert not any(r["status"] == "crashed" for f, r in graded["rows"].items()
+                   if f != "kills-runner.ipynb")
+
+
+def test_records_of_the_wrong_types_written_into_the_runners_output_are_ignored(graded):
+    row = graded["rows"]["forged-types.ipynb"]
+    assert row["tau"] == "2"   # set only once the forged records were written
+    assert (row["status"], points(row)) == ("ok", 2)
+
+
+def test_an_answer_that_balloons_sympy_gets_nothing_and_stops_nothing(graded):
+    row = graded["rows"]["balloon.ipynb"]
+    assert (row["G"], row["tau"], row["status"]) == ("0", "2", "ok")
+    text = (graded["feedback"] / "balloon.md").read_text()
+    assert f"the check took longer than {CHECK_TIMEOUT} s on this answer and was stopped" in text
+
+
+@pytest.mark.parametrize("file, kind", SPECIAL.items())
+def test_a_fifo_a_folder_or_a_symlink_named_ipynb_gets_a_row_saying_what_it_is(graded, file,
+                                                                                 kind):
+    row = graded["rows"][file]
+    assert (row["status"], points(row)) == ("invalid", 0)
+    assert row["reason"].startswith("not a regular file but ") and kind in row["reason"]
+
+
+def test_submissions_in_any_case_and_in_subfolders_are_graded(graded):
+    for file in ("UPPER.IPYNB", "student-7_assignsubmission_file/ex.ipynb"):
+        assert graded["rows"][file]["tau"] == "2"
+    assert "notes.txt" not in graded["rows"]
+
+
+def test_file_names_are_kept_exact_and_apart(graded):
+    assert {FORMULA, "'" + FORMULA} <= set(graded["rows"])
+    assert all(graded["rows"][f]["status"] == "invalid" for f in (FORMULA, "'" + FORMULA))
+
+
+def test_the_csv_is_private_to_the_grader(graded):
+    assert graded["out"].stat().st_mode & 0o777 == 0o600
+
+
+@needs_bwrap
+def test_a_submission_cannot_reach_a_listener_on_localhost(graded):
+    assert graded["rows"]["escape.ipynb"]["tau"] == "2"   # it ran to the end
+    assert graded["calls"] == []
+
+
+@needs_bwrap
+@pytest.mark.parametrize("folder", ["/tmp", "/dev/shm", "/var/tmp"])
+def test_a_submission_leaves_no_file_in_the_shared_temporary_folders(graded, folder):
+    assert graded["rows"]["escape.ipynb"]["tau"] == "2"
+    assert not os.path.lexists(os.path.join(folder, graded["token"]))
+
+
+@needs_bwrap
+@pytest.mark.parametrize("file", ["reads-other.ipynb", "reads-clone.ipynb"])
+def test_a_submission_cannot_read_another_submission_or_the_clones_sources(graded, file):
+    assert os.access(SOURCE, os.R_OK)   # the grader can: only the sandbox stops it
+    row = graded["rows"][file]
+    assert (row["status"], points(row)) == ("ok", 0)
+
+
+def test_each_submission_gets_a_feedback_file_with_every_question(graded, course):
+    files = sorted(p.name for p in graded["feedback"].iterdir())
+    assert len(files) == len(graded["rows"])
+    text = (graded["feedback"] / "solution.md").read_text()
+    assert "**12 of 12 points.**" in text
+    for number, q in enumerate(course["assignment"].questions, start=1):
+        assert f"## {number}. `{q.name}`: right, {q.points:g} of {q.points:g} points" in text
+    wrong = (graded["feedback"] / "wrong-zeta.md").read_text()
+    assert "## 4. `zeta`: wrong, 0 of 2 points" in wrong
+    assert "`wn`: right" in wrong
+
+
+def test_feedback_files_are_named_apart_and_inside_the_folder(graded):
+    names = [p.name for p in graded["feedback"].iterdir()]
+    assert len(set(names)) == len(graded["rows"])
+    assert all(p.is_file() and not p.is_symlink() for p in graded["feedback"].iterdir())
+    assert "UPPER.IPYNB.md" in names and "fifo.md" in names
+
+
 # ---------------------------------------------------------------- small pieces
 
 
@@ -365,8 +563,9 @@ def test_files_others_can_read_are_reported(tmp_path):
     assert not sandbox.readable_by_others(tmp_path)   # pytest's base is private
 
 
-def test_a_csv_field_cannot_become_a_spreadsheet_formula(tmp_path):
+def test_the_reason_cannot_become_a_spreadsheet_formula_but_the_file_stays_exact(tmp_path):
     row = grade.Row("=HYPERLINK(1).ipynb", {"tau": 1.0}, 2.0, "error", "-1+1 cell", {})
     grade.write_csv([row], ["tau"], tmp_path / "g.csv")
-    text = (tmp_path / "g.csv").read_text()
-    assert "'=HYPERLINK" in text and "'-1+1 cell" in text
+    with open(tmp_path / "g.csv", newline="", encoding="utf-8") as f:
+        read, = csv.DictReader(f)
+    assert (read["file"], read["reason"]) == ("=HYPERLINK(1).ipynb", "'-1+1 cell")
