@@ -3,6 +3,7 @@
     python3 run.py grade SUBMISSIONS_DIR --source instructor/sources/X.ipynb --out grades.csv
                          [--feedback DIR] [--timeout 60] [--cell-timeout S] [--memory 1GB]
                          [--check-timeout 10] [--jobs N] [--unsafe-no-sandbox]
+                         [--format csv|canvas|moodle|gradescope] [--roster R.csv] [--column C]
 
 Every ``*.ipynb`` (any case) in the folder and its subfolders (one folder
 per student, as an LMS downloads them) is run in a bubblewrap sandbox of its
@@ -34,6 +35,7 @@ from pathlib import Path
 if __package__ in (None, ""):   # run as a script: make ``instructor`` importable
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from instructor import lms
 from instructor.checks import CHECK_SECONDS, Checker
 from instructor.sandbox import (Limits, Run, Sandbox, SandboxError, parse_memory,
                                 readable_by_others)
@@ -410,6 +412,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--check-timeout", type=float, default=CHECK_SECONDS,
                         help=f"seconds one hidden check may take on one answer "
                              f"(default {CHECK_SECONDS:g})")
+    parser.add_argument("--format", choices=("csv", "canvas", "moodle", "gradescope"),
+                        default="csv", help="csv (default, all columns); canvas or moodle "
+                        "(a grade-import CSV, needs --roster); gradescope (results.json of "
+                        "one submission)")
+    parser.add_argument("--roster", type=Path, default=None,
+                        help="CSV with a 'file' column (the submission's path in the folder) "
+                             "and the students' LMS columns")
+    parser.add_argument("--column", default=None,
+                        help="the assignment's column in the LMS (default: the source's name)")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--unsafe-no-sandbox", action="store_true",
                         help="run submissions without bubblewrap if it is missing: they can "
@@ -426,11 +437,27 @@ def main(argv: list[str] | None = None) -> int:
         if not args.feedback.exists() and not args.feedback.is_symlink():
             args.feedback.mkdir(mode=0o700, parents=True)
         problems.append(folder_problem(args.feedback))
+    roster = None
+    if args.format in ("canvas", "moodle"):
+        if args.roster is None:
+            problems.append(f"--format {args.format} needs --roster")
+        else:
+            try:
+                roster = lms.read_roster(args.roster, lms.CANVAS_IDS
+                                         if args.format == "canvas" else ())
+            except OSError as exc:
+                problems.append(f"cannot read the roster {args.roster} ({exc.strerror})")
+            except (lms.RosterError, UnicodeDecodeError) as exc:
+                problems.append(str(exc))
+    elif args.roster is not None:
+        problems.append("--roster is for --format canvas or moodle")
     problems = [p for p in problems if p]
+    files = find_submissions(args.submissions) if not problems else []
+    if args.format == "gradescope" and len(files) > 1:
+        problems.append(f"--format gradescope grades one submission, found {len(files)}")
     if problems:   # before any grading, not after an hour of it
         print("\n".join(f"grade: {p}" for p in problems), file=sys.stderr)
         return 2
-    files = find_submissions(args.submissions)
     if not files:
         print(f"grade: no *.ipynb in {args.submissions} or its subfolders", file=sys.stderr)
         return 1
@@ -455,7 +482,18 @@ def main(argv: list[str] | None = None) -> int:
                             "submission can copy another's answers")
         rows = grade_files(assignment, files, limits, args.jobs, sandbox, progress=_report,
                            root=args.submissions, check_seconds=args.check_timeout)
-    write_csv(rows, assignment.names, args.out)
+    column = args.column or assignment.path.stem
+    if args.format == "csv":
+        write_csv(rows, assignment.names, args.out)
+    elif args.format == "gradescope":
+        write_private(args.out, lms.gradescope(rows[0], assignment.questions), 0o644)
+    else:
+        data, unlisted = (lms.canvas if args.format == "canvas" else lms.moodle)(
+            rows, roster, column)
+        write_private(args.out, data)
+        for file in unlisted:
+            print(f"WARNING: {file} is not in the roster {args.roster}; its grade is not in "
+                  f"{args.out}", file=sys.stderr)
     if args.feedback is not None:
         write_feedback(rows, assignment, args.feedback)
     took = time.monotonic() - start
