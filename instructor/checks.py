@@ -15,6 +15,7 @@ of the points and a message come back, as one JSON line each way.
 from __future__ import annotations
 
 import contextlib
+import ctypes
 import json
 import math
 import os
@@ -32,6 +33,7 @@ START_SECONDS = 180.0       # for the server to import ctrlmodels and load the s
 REPLY_MARGIN = 30.0         # beyond ``seconds``, for the server's own reply to a check [s]
 MAX_MESSAGE = 2000          # characters of a check's message kept
 ROOT = Path(__file__).resolve().parents[1]
+PR_SET_PDEATHSIG = 1
 
 
 class Checker:
@@ -200,6 +202,8 @@ def _fork_check(check, answer, seconds: float, memory: int) -> dict:
     if pid == 0:   # the child: limits first, then the check, then out without cleanup
         try:
             os.close(read)
+            with contextlib.suppress(OSError, AttributeError):   # die with the server
+                ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
             limit = _address_space() + memory
             resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
             cpu = math.ceil(seconds) + 1

@@ -226,6 +226,21 @@ def test_feedback_shows_a_message_as_text_not_as_markup():
 # ---------------------------------------------------------------- 6: the sandbox required
 
 
+def test_the_sandbox_binds_nothing_of_the_clone_but_the_package_and_the_environment():
+    box = object.__new__(sandbox.Sandbox)   # only the command line, no probe
+    box.bwrap, box.python, box.sites = True, sys.executable, []
+    args = box._wrap(Path("/tmp/home"))
+    binds = [args[i + 1] for i, a in enumerate(args) if a in ("--ro-bind", "--bind")]
+    inside = [b for b in binds if Path(b).resolve().is_relative_to(ROOT)]
+    assert str(ROOT / "ctrlmodels") in inside
+    for path in (ROOT, ROOT / "instructor", ROOT / "tests", ROOT / "notebooks",
+                 Path(sys.prefix) / "pycache", Path(sys.prefix) / "derivation-cache"):
+        assert not any(path.resolve().is_relative_to(Path(b).resolve()) for b in inside), path
+    for private in ("/tmp", "/dev/shm", "/var/tmp"):
+        assert args[args.index(private) - 1] == "--tmpfs"
+    assert "--unshare-all" in args and "--die-with-parent" in args
+
+
 def test_grade_refuses_to_run_without_bubblewrap(tmp_path, capsys, monkeypatch):
     monkeypatch.setenv("PATH", str(tmp_path))   # no bwrap to be found
     status = grade.main([str(submissions_folder(tmp_path)), "--source", str(SOURCE),
