@@ -19,7 +19,8 @@ from matplotlib.patches import Circle, FancyArrowPatch, Polygon, Rectangle
 
 __all__ = ["REGIME_LINESTYLES", "regime_style", "zigzag", "mass_spring_damper", "gear_pair",
            "two_stage_gear_train", "lever",
-           "motor_driven_mass", "analog_trio"]
+           "motor_driven_mass", "analog_trio", "torsional_pendulum", "pendulum", "dc_motor",
+           "liquid_tank", "thermal_mass"]
 
 FORCE_COLOR = "#d62728"
 MASS_COLOR = "#9ecae1"
@@ -400,3 +401,224 @@ def regime_style(damping: str) -> dict:
         raise ValueError(f"damping must be one of {', '.join(REGIME_LINESTYLES)}, "
                          f"got {damping!r}")
     return {"color": REGIME_COLORS[damping], "ls": REGIME_LINESTYLES[damping]}
+
+
+def torsional_pendulum(ax=None, *,
+                       title="Torsional pendulum: input torque $\\tau$, output angle $\\theta$"):
+    """A bar with a mass at each end, hanging from a torsion wire, turned by a torque.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; a new 5.2 x 3.2 in figure when None.
+    title : str
+        Title of the axes.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes: the wire "torsion wire $K$" from the ceiling to the bar's
+        centre, two masses $m$ (``gid="mass"``) at distance $r$ either side, the
+        angle arrow $\\theta, \\tau$ and the label "damping $B$".
+    """
+    from matplotlib.patches import Arc, Ellipse
+
+    ax = _axes(ax, (5.2, 3.2))
+    ax.add_patch(Rectangle((-1.2, 2.6), 2.4, 0.2, hatch="////", fill=False, lw=0))
+    ax.plot([-1.2, 1.2], [2.6, 2.6], color="k", lw=2)
+    ax.plot([0, 0], [2.6, 0.9], color="k", lw=1.5, gid="wire")
+    ax.text(0.08, 1.9, "torsion wire $K$", fontsize=11, va="center")
+    ax.plot([-1.6, 1.6], [0.9, 0.9], color="0.25", lw=3)
+    for side in (-1, 1):
+        ax.add_patch(Ellipse((1.6 * side, 0.9), 0.32, 0.32, fc=MASS_COLOR, ec="k", lw=1.2,
+                             gid="mass"))
+        ax.text(1.6 * side, 1.2, "$m$", ha="center", fontsize=12)
+    ax.annotate("", xy=(1.6, 0.55), xytext=(0, 0.55),
+                arrowprops={"arrowstyle": "<->", "color": "0.3", "lw": 1})
+    ax.text(0.8, 0.42, "$r$", ha="center", va="top", fontsize=12)
+    ax.add_patch(Arc((0, 0.9), 1.5, 0.7, theta1=200, theta2=340, color=FORCE_COLOR, lw=1.8))
+    ax.add_patch(FancyArrowPatch((0.62, 0.72), (0.72, 0.82), arrowstyle="-|>",
+                                 mutation_scale=14, color=FORCE_COLOR, lw=1.8))
+    ax.text(-0.75, 0.2, r"$\theta,\ \tau$", color=FORCE_COLOR, fontsize=12)
+    ax.text(1.25, 0.1, "damping $B$", fontsize=11, color="0.3")
+    return _finish(ax, (-2.0, 2.3), (-0.1, 2.9), title)
+
+
+def pendulum(ax=None, angle_deg: float = 35.0, *, title="Simple pendulum"):
+    """A bob on a rod at ``angle_deg`` from the vertical, with its weight and the
+    weight's component along the swing.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; a new 4.4 x 4 in figure when None.
+    angle_deg : float
+        The drawn angle [°], 0 < angle_deg < 90.
+    title : str
+        Title of the axes.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes: the rod ($L$, ``gid="rod"``) from the pivot at the origin to
+        the bob $m$ (``gid="bob"``), the arrows $mg$ (straight down) and
+        $mg\\sin\\theta$ (along the swing, back towards the vertical), the angle
+        $\\theta$ and the label $\\tau, B$ at the pivot.
+    """
+    from matplotlib.patches import Arc
+
+    if not 0 < angle_deg < 90:
+        raise ValueError(f"angle_deg must be > 0 and < 90 [°], got {angle_deg!r}")
+    ax = _axes(ax, (4.4, 4.0))
+    angle, length = math.radians(angle_deg), 2.4
+    bob = (length * math.sin(angle), -length * math.cos(angle))
+    ax.plot([-0.6, 0.6], [0, 0], color="k", lw=2)
+    for x in np.linspace(-0.55, 0.55, 9):
+        ax.plot([x, x + 0.12], [0, 0.12], color="0.4", lw=0.8)
+    ax.plot([0, 0], [0, -length - 0.3], "--", color="0.5", lw=1)
+    ax.plot([0, bob[0]], [0, bob[1]], color="k", lw=2, gid="rod")
+    ax.add_patch(Circle(bob, 0.18, fc=MASS_COLOR, ec="k", lw=1.4, zorder=3, gid="bob"))
+    ax.text(bob[0] + 0.25, bob[1] + 0.12, "$m$", fontsize=13)
+    ax.text(bob[0] / 2 + 0.12, bob[1] / 2 + 0.05, "$L$", fontsize=13)
+    ax.add_patch(Arc((0, 0), 1.6, 1.6, theta1=-90, theta2=-90 + angle_deg, color=FORCE_COLOR,
+                     lw=1.5))
+    ax.text(0.2, -1.05, r"$\theta$", color=FORCE_COLOR, fontsize=13)
+    ax.add_patch(FancyArrowPatch(bob, (bob[0], bob[1] - 1.2), arrowstyle="-|>",
+                                 mutation_scale=14, color="0.2", lw=1.5, zorder=4,
+                                 gid="weight"))
+    ax.text(bob[0] + 0.08, bob[1] - 1.2, "$mg$", fontsize=12)
+    tangent = (-math.cos(angle), -math.sin(angle))
+    size = 1.2 * math.sin(angle)
+    ax.add_patch(FancyArrowPatch(bob, (bob[0] + size * tangent[0], bob[1] + size * tangent[1]),
+                                 arrowstyle="-|>", mutation_scale=14, color="C2", lw=1.8,
+                                 zorder=4, gid="restoring"))
+    ax.text(bob[0] - 1.2, bob[1] - 0.6, r"$mg\sin\theta$", color="C2", fontsize=12)
+    ax.add_patch(Arc((0, 0), 0.5, 0.5, theta1=200, theta2=340, color="C4", lw=1.5))
+    ax.text(-0.55, -0.45, r"$\tau,\ B$", color="C4", fontsize=12)
+    return _finish(ax, (-1.4, 2.2), (-3.5, 0.4), title)
+
+
+def dc_motor(ax=None, *,
+             title="Armature circuit (left) and rotor with inertia and friction (right)"):
+    """The armature-controlled DC motor: source, $R_a$, $L_a$ and the back-EMF in one
+    loop, the rotor $J$ on the motor's shaft, and the friction $B$ to a wall.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; a new 8 x 3 in figure when None.
+    title : str
+        Title of the axes.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes, with the labels $v_a$, $R_a$, $L_a$, $e_b = K_e\\omega$, $i_a$,
+        $J$ (the rotor, ``gid="rotor"``), $\\tau = K_t i_a$, $\\omega$ and $B$.
+    """
+    import schemdraw
+    import schemdraw.elements as elm
+
+    ax = _axes(ax, (8, 3.0))
+    d = schemdraw.Drawing(canvas=ax)
+    d.config(unit=2.5, fontsize=12)
+    d += elm.SourceV().up().label("$v_a$")
+    d += elm.Resistor().right().label("$R_a$")
+    d += elm.Inductor().right().label("$L_a$")
+    d += (rotor := elm.Motor().down())
+    d += elm.Line().left().length(5.0)
+    d.draw(show=False)
+    c = rotor.center
+    ax.text(c.x - 0.6, c.y, "$e_b = K_e\\omega$", ha="right", va="center", fontsize=12)
+    ax.annotate("", xy=(1.9, 2.1), xytext=(0.9, 2.1),
+                arrowprops={"arrowstyle": "-|>", "color": "C3", "lw": 1.5})
+    ax.text(1.4, 1.75, "$i_a$", ha="center", va="center", fontsize=12, color="C3")
+    ax.plot([c.x + 0.6, c.x + 2.1], [c.y, c.y], color="0.3", lw=4, solid_capstyle="butt")
+    ax.add_patch(Circle((c.x + 2.9, c.y), 0.85, fc="#c6dbef", ec="k", lw=1.4, gid="rotor"))
+    ax.text(c.x + 2.9, c.y, "$J$", ha="center", va="center", fontsize=12)
+    ax.add_patch(FancyArrowPatch((c.x + 2.3, c.y + 1.15), (c.x + 3.5, c.y + 1.15),
+                                 connectionstyle="arc3,rad=-0.4", arrowstyle="-|>",
+                                 mutation_scale=14, color="C0"))
+    ax.text(c.x + 2.9, c.y + 1.5, r"$\tau = K_t i_a$,  $\omega$", ha="center", fontsize=11,
+            color="C0")
+    ax.plot([c.x + 3.75, c.x + 4.85], [c.y, c.y], color="k", lw=1.4)
+    ax.add_patch(Rectangle((c.x + 4.55, c.y - 0.3), 0.7, 0.6, fill=False, ec="k", lw=1.4,
+                           gid="friction"))
+    ax.plot([c.x + 5.25, c.x + 5.7], [c.y, c.y], color="k", lw=1.4)
+    ax.plot([c.x + 5.7, c.x + 5.7], [c.y - 0.6, c.y + 0.6], color="k", lw=2.5)
+    ax.text(c.x + 4.9, c.y - 0.5, "$B$", ha="center", va="top", fontsize=12)
+    return _finish(ax, (-1.0, c.x + 6.0), (-0.4, 3.2), title)
+
+
+def liquid_tank(ax=None, *, title="Liquid tank with a laminar outlet"):
+    """A tank of area $A$ filled to $h$, an inflow from above and an outlet valve $R$.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; a new 6.4 x 3.4 in figure when None.
+    title : str
+        Title of the axes.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes: the liquid (``gid="liquid"``), the labels "area $A$", $h$,
+        $q_{in}$, "outlet $R$" and $q_{out} = h/R$, and the valve (``gid="valve"``).
+    """
+    ax = _axes(ax, (6.4, 3.4))
+    level = 1.7
+    ax.add_patch(Rectangle((0, 0), 3, level, fc=MASS_COLOR, ec="none", gid="liquid"))
+    ax.plot([0, 0, 3, 3], [3, 0, 0, 3], color="k", lw=2)                      # walls
+    ax.plot([0, 3], [level, level], color="#3182bd", lw=1.5)                  # surface
+    ax.text(1.5, level + 0.12, "area $A$", ha="center", fontsize=11)
+    ax.add_patch(FancyArrowPatch((0.4, 0), (0.4, level), arrowstyle="<|-|>",
+                                 mutation_scale=12, color="k", lw=1.2))
+    ax.text(0.5, level / 2, "$h$", va="center", fontsize=13)
+    ax.plot([0.9, 0.9, 1.5], [3.4, 2.9, 2.9], color="k", lw=1.4)              # inlet pipe
+    ax.add_patch(FancyArrowPatch((1.2, 2.9), (1.2, 2.1), arrowstyle="-|>",
+                                 mutation_scale=16, color=FORCE_COLOR, lw=2))
+    ax.text(1.35, 2.55, "$q_{in}$", fontsize=12, color=FORCE_COLOR)
+    ax.plot([3, 5.6], [0.35, 0.35], color="k", lw=1.4)                        # outlet pipe
+    ax.plot([3, 5.6], [0.05, 0.05], color="k", lw=1.4)
+    ax.add_patch(Polygon([[3.9, 0.45], [3.9, -0.05], [4.6, 0.45], [4.6, -0.05]],
+                         closed=True, fc="0.8", ec="k", lw=1.2, gid="valve"))
+    ax.text(4.25, 0.62, "outlet $R$", ha="center", fontsize=11)
+    ax.add_patch(FancyArrowPatch((5.0, 0.2), (6.1, 0.2), arrowstyle="-|>",
+                                 mutation_scale=16, color=FORCE_COLOR, lw=2))
+    ax.text(5.55, -0.25, "$q_{out} = h/R$", ha="center", fontsize=11, color=FORCE_COLOR)
+    return _finish(ax, (-0.3, 6.3), (-0.45, 3.5), title)
+
+
+def thermal_mass(ax=None, *, title="Thermal mass losing heat to its surroundings"):
+    """A body of temperature $T$ and heat capacity $C_{th}$, heated by $q_{in}$ and
+    losing $(T - T_{amb})/R_{th}$ to its surroundings.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; a new 6 x 2.8 in figure when None.
+    title : str
+        Title of the axes.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes: the body (``gid="body"``), the heating arrow $q_{in}$ into it,
+        three loss arrows out of it, and the labels $(T - T_{amb})/R_{th}$ and
+        "ambient $T_{amb}$".
+    """
+    ax = _axes(ax, (6.0, 2.8))
+    ax.add_patch(Rectangle((1.5, 0.3), 2.2, 1.4, fc="#fdae6b", ec="k", lw=1.4, gid="body"))
+    ax.text(2.6, 1.15, "body", ha="center", fontsize=11)
+    ax.text(2.6, 0.7, "$T$, $C_{th}$", ha="center", fontsize=12)
+    ax.add_patch(FancyArrowPatch((0.0, 1.0), (1.45, 1.0), arrowstyle="-|>",
+                                 mutation_scale=16, color=FORCE_COLOR, lw=2, gid="heating"))
+    ax.text(0.7, 1.15, "$q_{in}$", ha="center", fontsize=12, color=FORCE_COLOR)
+    for y in (0.55, 1.0, 1.45):
+        ax.add_patch(FancyArrowPatch((3.75, y), (5.0, y), arrowstyle="-|>",
+                                     mutation_scale=12, color="#3182bd", lw=1.5,
+                                     connectionstyle="arc3,rad=0.25", gid="loss"))
+    ax.text(4.4, 1.75, "$(T - T_{amb})/R_{th}$", ha="center", fontsize=11, color="#3182bd")
+    ax.text(5.15, 1.0, "ambient\n$T_{amb}$", va="center", fontsize=11)
+    return _finish(ax, (-0.1, 6.3), (0.1, 2.0), title)

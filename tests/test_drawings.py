@@ -129,3 +129,63 @@ def test_each_damping_regime_has_its_own_line_style_beside_its_colour():
 def test_regime_style_rejects_an_unknown_regime():
     with pytest.raises(ValueError, match="damping must be one of"):
         drawings.regime_style("wobbly")
+
+
+def test_torsional_pendulum_has_two_masses_at_equal_distance_from_the_wire():
+    ax = drawings.torsional_pendulum()
+    masses = [p for p in ax.patches if p.get_gid() == "mass"]
+    assert sorted(m.center[0] for m in masses) == pytest.approx([-1.6, 1.6])
+    (wire,) = [line for line in ax.lines if line.get_gid() == "wire"]
+    assert set(wire.get_xdata()) == {0}
+    assert {"torsion wire $K$", "$r$", "damping $B$", r"$\theta,\ \tau$"} <= set(texts(ax))
+
+
+@pytest.mark.parametrize("angle", [20.0, 35.0, 60.0])
+def test_pendulum_rod_at_the_angle_and_restoring_force_along_the_swing(angle):
+    import math
+
+    ax = drawings.pendulum(angle_deg=angle)
+    (rod,) = [line for line in ax.lines if line.get_gid() == "rod"]
+    (x0, x1), (y0, y1) = rod.get_xdata(), rod.get_ydata()
+    assert math.degrees(math.atan2(x1 - x0, y0 - y1)) == pytest.approx(angle)
+    weight, restoring = patch(ax, "weight"), patch(ax, "restoring")
+    (wx0, wy0), (wx1, wy1) = weight._posA_posB
+    assert wx0 == wx1 and wy1 < wy0                          # mg points straight down
+    (rx0, ry0), (rx1, ry1) = restoring._posA_posB
+    along = (rx1 - rx0) * (x1 - x0) + (ry1 - ry0) * (y1 - y0)
+    assert along == pytest.approx(0, abs=1e-12)              # perpendicular to the rod
+    assert rx1 < rx0                                         # back towards the vertical
+    # its length is mg sin(theta) on the scale where mg is 1.2
+    length = math.hypot(rx1 - rx0, ry1 - ry0)
+    assert length == pytest.approx(1.2 * math.sin(math.radians(angle)))
+
+
+def test_pendulum_rejects_an_angle_it_cannot_draw():
+    with pytest.raises(ValueError, match="angle_deg must be > 0 and < 90"):
+        drawings.pendulum(angle_deg=95)
+
+
+def test_dc_motor_labels_both_domains_and_the_coupling():
+    ax = drawings.dc_motor()
+    assert {"$v_a$", "$R_a$", "$L_a$", "$e_b = K_e\\omega$", "$i_a$", "$J$", "$B$",
+            r"$\tau = K_t i_a$,  $\omega$"} <= set(texts(ax))
+    rotor, friction = patch(ax, "rotor"), patch(ax, "friction")
+    assert rotor.center[0] < friction.get_x()                # shaft: rotor, then friction
+
+
+def test_liquid_tank_labels_inflow_outflow_and_the_outlet_law():
+    ax = drawings.liquid_tank()
+    assert {"area $A$", "$h$", "$q_{in}$", "outlet $R$", "$q_{out} = h/R$"} <= set(texts(ax))
+    liquid, valve = patch(ax, "liquid"), patch(ax, "valve")
+    assert valve.get_xy()[:, 0].min() > liquid.get_x() + liquid.get_width()   # outside
+
+
+def test_thermal_mass_has_heat_in_and_losses_out():
+    ax = drawings.thermal_mass()
+    body = patch(ax, "body")
+    right = body.get_x() + body.get_width()
+    heating = patch(ax, "heating")
+    assert heating._posA_posB[1][0] <= body.get_x()          # arrives at the body's left
+    losses = [p for p in ax.patches if p.get_gid() == "loss"]
+    assert len(losses) == 3 and all(p._posA_posB[0][0] >= right for p in losses)
+    assert {"$q_{in}$", "$T$, $C_{th}$", "$(T - T_{amb})/R_{th}$"} <= set(texts(ax))
