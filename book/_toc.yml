@@ -2,6 +2,9 @@
 format: jb-book
 root: book/intro
 parts:
+  - caption: Start here
+    chapters:
+      - file: notebooks/00-index
   - caption: Electrical systems
     chapters:
       - file: notebooks/01-first-order-circuits
