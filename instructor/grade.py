@@ -333,7 +333,11 @@ def find_submissions(folder: Path) -> list[Path]:
     row saying what it is, and searched.
     """
     found = []
-    for top, dirs, files in os.walk(folder, followlinks=False):
+    def unreadable(exc: OSError) -> None:
+        print(f"WARNING: cannot search {exc.filename} ({exc.strerror}); its notebooks get "
+              "no row", file=sys.stderr)
+
+    for top, dirs, files in os.walk(folder, followlinks=False, onerror=unreadable):
         dirs[:] = sorted(d for d in dirs if d not in SKIPPED_FOLDERS)
         found += [Path(top, n) for n in dirs + files if n.lower().endswith(".ipynb")]
     return sorted(found, key=lambda p: p.relative_to(folder).as_posix())
@@ -464,10 +468,13 @@ def main(argv: list[str] | None = None) -> int:
     limits = Limits(args.timeout, args.memory, args.cell_timeout)
     try:
         sandbox = Sandbox(args.jobs, use_bwrap=None if args.unsafe_no_sandbox else True)
+    except SandboxError as exc:
+        print(f"grade: {exc}", file=sys.stderr)
+        return 2
+    try:
         assignment = load(args.source)
-    except (SourceError, SandboxError) as exc:
-        if "sandbox" in locals():
-            sandbox.close()
+    except SourceError as exc:
+        sandbox.close()
         print(f"grade: {exc}", file=sys.stderr)
         return 2
     start = time.monotonic()
