@@ -87,23 +87,31 @@ class Axes {
     xticks = null, yticks = null } = {}) {
     this.xlim = [x0, x1];
     this.ylim = [y0, y1];
+    const xs = xticks ?? niceTicks(x0 / xscale, x1 / xscale).map((t) => t * xscale);
+    const ys = yticks ?? niceTicks(y0 / yscale, y1 / yscale, 4).map((t) => t * yscale);
+    const labels = [...xs.map((v) => format(v / xscale)), ...ys.map((v) => format(v / yscale))];
+    // most moves keep the limits (a slider that changes no scale): nothing to redraw then
+    const key = JSON.stringify([x0, x1, y0, y1, xs, ys, labels]);
+    if (key === this.limitsKey) return;
+    this.limitsKey = key;
     const sx = this.width / (x1 - x0), sy = -this.height / (y1 - y0);
     this.data.setAttribute("transform",
       `matrix(${sx} 0 0 ${sy} ${this.left - sx * x0} ${this.top + this.height - sy * y0})`);
-    this.grid.replaceChildren();
-    this.ticks.replaceChildren();
-    for (const v of xticks ?? niceTicks(x0 / xscale, x1 / xscale).map((t) => t * xscale)) {
+    const grid = [], ticks = [];
+    xs.forEach((v, i) => {
       const [px] = this.toPx(v, y0);
-      svg("line", { x1: px, x2: px, y1: this.top, y2: this.top + this.height }, this.grid);
-      svg("text", { x: px, y: this.top + this.height + 14, "text-anchor": "middle" },
-        this.ticks, format(v / xscale));
-    }
-    for (const v of yticks ?? niceTicks(y0 / yscale, y1 / yscale, 4).map((t) => t * yscale)) {
+      grid.push(svg("line", { x1: px, x2: px, y1: this.top, y2: this.top + this.height }));
+      ticks.push(svg("text", { x: px, y: this.top + this.height + 14, "text-anchor": "middle" },
+        null, labels[i]));
+    });
+    ys.forEach((v, i) => {
       const [, py] = this.toPx(x0, v);
-      svg("line", { x1: this.left, x2: this.left + this.width, y1: py, y2: py }, this.grid);
-      svg("text", { x: this.left - 5, y: py + 4, "text-anchor": "end" }, this.ticks,
-        format(v / yscale));
-    }
+      grid.push(svg("line", { x1: this.left, x2: this.left + this.width, y1: py, y2: py }));
+      ticks.push(svg("text", { x: this.left - 5, y: py + 4, "text-anchor": "end" }, null,
+        labels[xs.length + i]));
+    });
+    this.grid.replaceChildren(...grid);
+    this.ticks.replaceChildren(...ticks);
   }
 
   toPx(x, y) {

@@ -15,7 +15,7 @@ from ctrlmodels.microsims._view import eng
 from ctrlmodels.microsims.analog_comparison import (DEFAULTS, POINTS, RANGES, SPEED, STEPS,
                                                     TARGETS, analog_responses, readout_rows)
 
-from .common import close_to_reference, install
+from .common import close_to_reference, evaluate, install
 
 POSITIONS = {n: round((RANGES[n][1] - RANGES[n][0]) / STEPS[n]) for n in ("wn", "zeta")}
 RANDOM_POINTS = 200
@@ -126,7 +126,7 @@ def check(page, root) -> int:
     handle = root.element_handle()
     rng = np.random.default_rng(20261217)
     settings = settings_to_try(rng)
-    seen = page.evaluate(OBSERVE_JS, [handle, settings])
+    seen = evaluate(page, OBSERVE_JS, [handle, settings])
     toggles = [True, True]
     for setting, observation in zip(settings, seen, strict=True):
         for action in setting.get("clicks", []):
@@ -148,11 +148,11 @@ def check_playing(page, root, handle, toggles) -> None:
     """Model time runs at SPEED × the page's clock; the frames show the exact motion; the
     bar moves with the mass: v_C = k·x (force-voltage), λ = x (force-current)."""
     for analogy in ANALOGIES:
-        page.evaluate(OBSERVE_JS, [handle, [{"slide": {"wn": 20, "zeta": 10},
+        evaluate(page, OBSERVE_JS, [handle, [{"slide": {"wn": 20, "zeta": 10},
                                              "analogy": analogy}]])
         wn, zeta = 3.0, 0.1
         assert float(root.evaluate("el => el.dataset.wn")) == wn
-        samples = [s for s in page.evaluate(SAMPLE_JS, [handle, "step", 1.5])
+        samples = [s for s in evaluate(page, SAMPLE_JS, [handle, "step", 1.5])
                    if s["playing"] and s["time"] > 0]
         # frames enough to fit the clock (a loaded machine paints fewer than 60 a second)
         assert len(samples) > 10, f"{len(samples)} frames in 1.5 s"

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 
 # the browser side of these helpers: set a range input to a position as a user's move
@@ -29,6 +31,22 @@ window.__microsim = {
 def install(page) -> None:
     """Make the helpers above available in ``page``."""
     page.evaluate(DRIVE_JS)
+
+
+# a page's value as one JSON string, with non-finite numbers kept (JSON has no NaN)
+_AS_JSON = """async (args) => JSON.stringify(await (FUNCTION)(args),
+  (key, value) => typeof value === "number" && !Number.isFinite(value) ? `__${value}__` : value)"""
+_NON_FINITE = {'"__NaN__"': "NaN", '"__Infinity__"': "Infinity", '"__-Infinity__"': "-Infinity"}
+
+
+def evaluate(page, function: str, args):
+    """``page.evaluate(function, args)``, its value passed back as one string: Playwright
+    checks every element of a value it returns, in Python, which for 200 observations
+    of six 801-point curves took a minute and a half; a string it passes as it is."""
+    text = page.evaluate(_AS_JSON.replace("FUNCTION", function), args)
+    for token, literal in _NON_FINITE.items():
+        text = text.replace(token, literal)
+    return json.loads(text)
 
 
 def close_to_reference(shown, expected, full_scale: float, what: str) -> None:

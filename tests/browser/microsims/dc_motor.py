@@ -15,7 +15,7 @@ import numpy as np
 from ctrlmodels.microsims.dc_motor import (DEFAULTS, PLAYBACK_RATE, RANGES, STEPS, live_labels,
                                            motor, motor_response, needed_span, readout_rows)
 
-from .common import close_to_reference, install
+from .common import close_to_reference, evaluate, install
 
 NAMES = ("V", "J", "Ra", "Kt")
 POSITIONS = {n: round((RANGES[n][1] - RANGES[n][0]) / STEPS[n]) for n in NAMES}
@@ -184,7 +184,7 @@ def check_playing(page, root, slide: dict, button: str) -> int:
     page.evaluate("([root, slide]) => { for (const [n, k] of Object.entries(slide))"
                   " window.__microsim.slide(root, n, k); }", [handle, slide])
     root.locator(f'button[data-action="{button}"]').click()
-    frames = page.evaluate(PLAY_JS, [handle, 90])
+    frames = evaluate(page, PLAY_JS, [handle, 90])
     root.locator('button[data-action="play"]').click()          # pause
     assert root.evaluate("el => el.dataset.playing") == "false"
     d = root.evaluate("el => ({...el.dataset})")
@@ -263,7 +263,7 @@ def check(page, root) -> int:
     settings = settings_to_try(rng)
     seen = []
     for start in range(0, len(settings), 40):      # in batches: no frame runs inside one
-        seen += page.evaluate(OBSERVE_JS, [handle, settings[start:start + 40]])
+        seen += evaluate(page, OBSERVE_JS, [handle, settings[start:start + 40]])
         root.locator('button[data-action="play"]').evaluate(
             "b => { if (b.getAttribute('aria-pressed') === 'true') b.click(); }")
     for observation in seen:

@@ -14,7 +14,7 @@ from ctrlmodels.microsims.msd_simulator import (POINTS, RANGES, REGIME_COLORS,
                                                 REGIME_DASHES, SPEED, STEP_FORCE, STEPS,
                                                 msd_response, readout_rows)
 
-from .common import close_to_reference, install
+from .common import close_to_reference, evaluate, install
 
 NAMES = ("m", "b", "k")
 POSITIONS = {n: round((RANGES[n][1] - RANGES[n][0]) / STEPS[n]) for n in NAMES}
@@ -134,7 +134,7 @@ def check(page, root) -> int:
     handle = root.element_handle()
     rng = np.random.default_rng(20261217)
     settings = settings_to_try(rng)
-    seen = page.evaluate(OBSERVE_JS, [handle, settings])
+    seen = evaluate(page, OBSERVE_JS, [handle, settings])
     for setting, observation in zip(settings, seen, strict=True):
         check_observation(observation)
         if setting.get("click") == "critical" and observation["critical_enabled"]:
@@ -156,11 +156,11 @@ def check_real_time(page, root, handle) -> None:
     and m = 8 kg (k = 100 N/m, b = 0.5 N·s/m)."""
     periods = {}
     for m_position, seconds in ((5, 2.6), (75, 6.2)):
-        page.evaluate(OBSERVE_JS, [handle, [{"slide": {"m": m_position, "b": 5, "k": 90}}]])
+        evaluate(page, OBSERVE_JS, [handle, [{"slide": {"m": m_position, "b": 5, "k": 90}}]])
         values = {n: float(root.evaluate(f"el => el.dataset.{n}")) for n in NAMES}
         model = MassSpringDamper(**values)
         assert (values["b"], values["k"]) == (0.5, 100.0), values
-        samples = page.evaluate(SAMPLE_JS, [handle, "step", seconds])
+        samples = evaluate(page, SAMPLE_JS, [handle, "step", seconds])
         playing = [s for s in samples if s["playing"] and s["time"] > 0]
         assert len(playing) > 8 * seconds, f"{len(playing)} frames in {seconds} s"
         stamps = np.array([s["stamp"] for s in playing]) / 1000

@@ -12,7 +12,7 @@ from ctrlmodels.microsims.rlc_explorer import (DEFAULTS, RANGES, REGIME_COLORS, 
                                                STEPS_PER_DECADE, Y_TOP, readout_rows,
                                                rlc_step_response)
 
-from .common import close_to_reference, install
+from .common import close_to_reference, evaluate, install
 
 NAMES = ("R", "L", "C")
 POSITIONS = {n: round(math.log10(RANGES[n][1] / RANGES[n][0]) * STEPS_PER_DECADE) for n in NAMES}
@@ -93,7 +93,7 @@ def check(page, root) -> int:
     handle = root.element_handle()
     rng = np.random.default_rng(20261217)
     settings = settings_to_try(rng)
-    seen = page.evaluate(OBSERVE_JS, [handle, settings])
+    seen = evaluate(page, OBSERVE_JS, [handle, settings])
     full_scale = Y_TOP + 0.05
     for setting, observation in zip(settings, seen, strict=True):
         check_observation(observation, full_scale)
