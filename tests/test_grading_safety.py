@@ -289,3 +289,57 @@ def test_a_check_process_that_stops_answering_is_killed_and_replaced(monkeypatch
         assert time.monotonic() - start < 2 + 1 + 2
         assert first.poll() == -signal.SIGKILL
         assert checker.check("tau", "0.001 s")[0] == 1.0   # from a new server
+
+
+HOSTILE_CHECK = '''
+import os, sys, time
+from types import SimpleNamespace
+
+class Hostile:
+    """A check that does to itself what an answer could make a real check do."""
+
+    def check(self, answer):
+        print("a check's own output")   # must not mix with the replies
+        if answer == "hog":
+            hog = bytearray(4 * 2**30)
+        elif answer == "sleep":
+            time.sleep(100)
+        elif answer == "exit":
+            os._exit(3)
+        elif answer == "raise":
+            raise KeyboardInterrupt("no")
+        return SimpleNamespace(points=1.0, max_points=1.0, message=f"fine: {answer}")
+
+check("x", Hostile())
+'''
+
+
+@pytest.fixture(scope="module")
+def hostile_checker(tmp_path_factory):
+    import nbformat
+    nb = nbformat.v4.new_notebook(cells=[
+        nbformat.v4.new_markdown_cell("What is x?"),
+        nbformat.v4.new_code_cell("x = 1  # SOLUTION", metadata={"grading": {"answer": "x",
+                                                                             "points": 1}}),
+        nbformat.v4.new_code_cell(HOSTILE_CHECK, metadata={"tags": ["hidden-check"]})])
+    path = tmp_path_factory.mktemp("hostile") / "hostile.ipynb"
+    nbformat.write(nb, path)
+    with checks.Checker(path, seconds=2, memory=200 * 2**20) as checker:   # one for all
+        assert checker.check("x", "first") == (1.0, "fine: first")   # loaded
+        yield checker
+
+
+@pytest.mark.integration
+@pytest.mark.parametrize("answer, message", [
+    ("hog", "the check ran out of memory on this answer; 0 points"),
+    ("sleep", "the check took longer than 2 s on this answer and was stopped; 0 points"),
+    ("exit", "the check stopped on this answer (no result); 0 points"),
+    ("raise", "the check failed on this answer (KeyboardInterrupt: no)")])
+def test_a_check_that_hogs_sleeps_exits_or_raises_costs_only_its_answer(hostile_checker,
+                                                                        answer, message):
+    server = hostile_checker._proc.pid
+    start = time.monotonic()
+    assert hostile_checker.check("x", answer) == (None, message)
+    assert time.monotonic() - start < 2 + 3
+    assert hostile_checker.check("x", "ok") == (1.0, "fine: ok")
+    assert hostile_checker._proc.pid == server   # the same server, still there
