@@ -5,6 +5,7 @@ there, and says what is wrong when pip cannot reach the package; the JupyterHub 
 are nbgitpuller's."""
 
 import os
+import shutil
 import subprocess
 import sys
 import venv
@@ -51,9 +52,14 @@ def bare_python(tmp_path_factory):
                           capture_output=True, text=True, check=True).stdout.strip()
     ours = [p for p in sys.path if p.endswith("site-packages")][0]
     Path(site, "outer.pth").write_text(ours + "\n")
-    wheels = folder / "wheels"
+    source, wheels = folder / "source", folder / "wheels"     # built out of the clone
+    source.mkdir()
+    for name in ("pyproject.toml", "README.md"):
+        shutil.copy(ROOT / name, source / name)
+    shutil.copytree(ROOT / "ctrlmodels", source / "ctrlmodels",
+                    ignore=shutil.ignore_patterns("__pycache__"))
     subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps",
-                    "--no-build-isolation", "--wheel-dir", str(wheels), str(ROOT)],
+                    "--no-build-isolation", "--wheel-dir", str(wheels), str(source)],
                    check=True, capture_output=True)
     return python, next(wheels.glob("ctrlmodels-*.whl"))
 
