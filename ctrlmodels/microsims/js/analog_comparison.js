@@ -145,7 +145,7 @@ function render({ model, el }) {
     return [html("td", {}, tr), html("td", { class: "readout" }, tr)];
   });
 
-  let r = null, shownTime = Infinity, playing = null, frameRequest = null, shownAnalogy = null;
+  let r = null, shownTime = Infinity, shownAnalogy = null;
 
   function compute() {
     const analogy = model.get("analogy"), excitation = model.get("excitation"), A = S.analogies[analogy];
@@ -238,21 +238,13 @@ function render({ model, el }) {
     clock.textContent = `t = ${formatG(t, 3)} s: x = ${eng(x, "m")}, ${r.A.bar_label.split(" ")[0]} = ${formatG(barValue, 3)}`
       + `${pushed ? `; input ${r.A.input}${r.excitation === "step" ? " step" : " impulse"}` : ""}`;
     Object.assign(root.dataset, { time: t, x, y, bar: barValue, barHeight: height,
-      shift: x / r.yLimit * drawing.reach, playing: playing ? "true" : "false" });
+      shift: x / r.yLimit * drawing.reach, playing: player.playing ? "true" : "false" });
   }
 
-  function frame(now) {
-    frameRequest = null;
-    if (!playing) return;
-    const t = Math.min((now - playing.start) / 1000 * S.speed, r.span);
-    if (t >= r.span) playing = null;
-    show(t);
-    if (playing) frameRequest = requestAnimationFrame(frame);
-  }
+  const player = new Playback(show, S.speed, () => r.span);
   function play() {
-    playing = { start: performance.now() };
+    player.play();
     show(0);
-    if (frameRequest === null) frameRequest = requestAnimationFrame(frame);
   }
 
   const { set, redraw } = ownWrites(model, () => draw());
@@ -270,8 +262,7 @@ function render({ model, el }) {
   model.on("change:excitation", replay);
   draw();
   return () => {
-    playing = null;
-    if (frameRequest !== null) cancelAnimationFrame(frameRequest);
+    player.stop();
     for (const n of traits) model.off(`change:${n}`, redraw);
     model.off("change:excitation", replay);
   };

@@ -92,8 +92,6 @@ function render({ model, el }) {
 
   let r = null;                // the response shown: system, input, samples, limits
   let shownTime = 0;           // [s] the model time of the frame shown
-  let playing = null;          // {start: performance.now() at t = 0} while it plays
-  let frameRequest = null;
 
   const parameters = () => Object.fromEntries(names.map((n) => [n, model.get(n)]));
 
@@ -174,41 +172,31 @@ function render({ model, el }) {
     }
     clock.textContent = `t = ${formatG(t, 3)} s,  x = ${eng(x, "m")},  v = ${eng(v, "m/s")}\n`
       + `damper force b·v = ${eng(fb, "N")}`;
-    Object.assign(root.dataset, { time: t, x, v, fb, playing: playing ? "true" : "false" });
+    Object.assign(root.dataset, { time: t, x, v, fb, playing: player.playing ? "true" : "false" });
   }
 
-  function frame(now) {
-    frameRequest = null;
-    if (!playing) return;
-    const t = Math.min((now - playing.start) / 1000 * S.speed, r.span);
-    if (t >= r.span) playing = null;
-    show(t);
-    if (playing) frameRequest = requestAnimationFrame(frame);
-  }
-
+  const player = new Playback(show, S.speed, () => r.span);
   function play() {
-    playing = { start: performance.now() };
     shownTime = 0;
-    if (frameRequest === null) frameRequest = requestAnimationFrame(frame);
+    player.play();
   }
 
   const { set, redraw } = ownWrites(model, () => draw());
   for (const n of names) sliders[n].input.addEventListener("input", () => set({ [n]: sliders[n].value() }));
   stepButton.addEventListener("click", () => { set({ excitation: "step" }); play(); show(0); });
   impulseButton.addEventListener("click", () => { set({ excitation: "impulse" }); play(); show(0); });
-  resetButton.addEventListener("click", () => { playing = null; shownTime = 0; set({ excitation: "rest" }); });
+  resetButton.addEventListener("click", () => { player.stop(); shownTime = 0; set({ excitation: "rest" }); });
   critical.addEventListener("click", () => {          // 2√(km) may be 20 + 1 ulp: clamp
     const [low, high] = S.ranges.b;
     set({ b: Math.min(Math.max(PHYSICS.criticalB(parameters()), low), high) });
   });
-  const replay = () => { draw(); if (model.get("excitation") === "rest") playing = null; else play(); };
+  const replay = () => { draw(); if (model.get("excitation") === "rest") player.stop(); else play(); };
   for (const n of names) model.on(`change:${n}`, redraw);
   model.on("change:excitation", replay);
   shownTime = Infinity;                 // a new view shows the whole motion's last frame
   draw();
   return () => {
-    playing = null;
-    if (frameRequest !== null) cancelAnimationFrame(frameRequest);
+    player.stop();
     for (const n of names) model.off(`change:${n}`, redraw);
     model.off("change:excitation", replay);
   };

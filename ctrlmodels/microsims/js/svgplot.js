@@ -141,3 +141,34 @@ function readCurve(path) {
   for (const m of d.matchAll(/[ML]([^ ML]+) ([^ML]+)/g)) { xs.push(Number(m[1])); ys.push(Number(m[2])); }
   return [xs, ys];
 }
+
+// Model time played from 0 to span() [s] at `speed` model seconds per second of the
+// page's clock: show(t) once a frame, t from the frame's own time stamp (a late frame
+// shows the time it is painted at); the span is read each frame (a move may change it).
+class Playback {
+  constructor(show, speed, span) {
+    Object.assign(this, { show, speed, span, start: null, request: null });
+  }
+
+  get playing() { return this.start !== null; }
+
+  play() {
+    this.start = performance.now();
+    if (this.request === null) this.request = requestAnimationFrame((now) => this.frame(now));
+  }
+
+  stop() {
+    this.start = null;
+    if (this.request !== null) cancelAnimationFrame(this.request);
+    this.request = null;
+  }
+
+  frame(now) {
+    this.request = null;
+    if (this.start === null) return;
+    const span = this.span(), t = Math.min((now - this.start) / 1000 * this.speed, span);
+    if (t >= span) this.start = null;
+    this.show(t);
+    if (this.start !== null) this.request = requestAnimationFrame((next) => this.frame(next));
+  }
+}
