@@ -20,7 +20,7 @@ from matplotlib.patches import Circle, FancyArrowPatch, Polygon, Rectangle
 __all__ = ["REGIME_LINESTYLES", "regime_style", "zigzag", "mass_spring_damper", "gear_pair",
            "two_stage_gear_train", "lever",
            "motor_driven_mass", "analog_trio", "torsional_pendulum", "pendulum", "dc_motor",
-           "liquid_tank", "thermal_mass"]
+           "liquid_tank", "thermal_mass", "inverting_stage"]
 
 FORCE_COLOR = "#d62728"
 MASS_COLOR = "#9ecae1"
@@ -622,3 +622,64 @@ def thermal_mass(ax=None, *, title="Thermal mass losing heat to its surroundings
     ax.text(4.4, 1.75, "$(T - T_{amb})/R_{th}$", ha="center", fontsize=11, color="#3182bd")
     ax.text(5.15, 1.0, "ambient\n$T_{amb}$", va="center", fontsize=11)
     return _finish(ax, (-0.1, 6.3), (0.1, 2.0), title)
+
+
+def inverting_stage(title: str, inputs, feedback, *, ax=None, figsize=(4.6, 2.6)):
+    """An inverting op-amp stage: ``inputs`` in series from $v_{in}$ to the inverting
+    input, each entry of ``feedback`` one parallel branch from that input to $v_{out}$.
+
+    Parameters
+    ----------
+    title : str
+        Title of the axes.
+    inputs, feedback : sequence of (str, str)
+        Elements as (kind, label); kind is "impedance" (a box), "resistor",
+        "capacitor" or "inductor", label the text beside it, e.g.
+        ``[("resistor", "$R_{in}$")]``.
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; a new figure of ``figsize`` [in] when None.
+    figsize : (float, float)
+        Size of the new figure [in].
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes: the op-amp with its non-inverting input grounded, the input
+        elements, the feedback branches, and the terminals $v_{in}$ and $v_{out}$.
+
+    Examples
+    --------
+    >>> ax = inverting_stage("Integrator", [("resistor", "$R$")], [("capacitor", "$C$")])
+    >>> sorted(t.get_text() for t in ax.texts if t.get_text().startswith("$"))
+    ['$C$', '$R$', '$v_{in}$', '$v_{out}$']
+    """
+    import schemdraw
+    import schemdraw.elements as elm
+
+    kinds = {"impedance": elm.ResistorIEC, "resistor": elm.Resistor,
+             "capacitor": elm.Capacitor, "inductor": elm.Inductor}
+    for kind, _ in (*inputs, *feedback):
+        if kind not in kinds:
+            raise ValueError(f"element kind must be one of {', '.join(kinds)}, got {kind!r}")
+    if not inputs or not feedback:
+        raise ValueError("inputs and feedback must each hold at least one element")
+    ax = _axes(ax, figsize)
+    d = schemdraw.Drawing(canvas=ax)
+    d.config(unit=1.8, fontsize=11)
+    op = d.add(elm.Opamp(leads=True))
+    d += elm.Line().at(op.in2).left(0.5)
+    d += elm.Ground()
+    d += elm.Line().at(op.in1).left(0.75).dot()
+    node = d.here
+    for kind, label in inputs:
+        d += kinds[kind]().left().label(label)
+    d += elm.Dot(open=True).label("$v_{in}$", "left")
+    for level, (kind, label) in enumerate(feedback):
+        d += elm.Line().at(node).up(1.5 + 1.3 * level)
+        d += kinds[kind]().tox(op.out).label(label)
+        d += elm.Line().toy(op.out).dot()
+    d += elm.Line().at(op.out).right(0.75).dot(open=True).label("$v_{out}$", "right")
+    d.draw(show=False)
+    ax.set_axis_off()
+    ax.set_title(title, fontsize=11, pad=16)
+    return ax

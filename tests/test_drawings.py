@@ -189,3 +189,20 @@ def test_thermal_mass_has_heat_in_and_losses_out():
     losses = [p for p in ax.patches if p.get_gid() == "loss"]
     assert len(losses) == 3 and all(p._posA_posB[0][0] >= right for p in losses)
     assert {"$q_{in}$", "$T$, $C_{th}$", "$(T - T_{amb})/R_{th}$"} <= set(texts(ax))
+
+
+def test_inverting_stage_puts_each_element_where_it_is_asked():
+    ax = drawings.inverting_stage("Active low-pass filter", [("resistor", "$R_{in}$")],
+                                  [("resistor", "$R_f$"), ("capacitor", "$C_f$")])
+    labels = {t.get_text(): t.get_position() for t in ax.texts}
+    assert {"$R_{in}$", "$R_f$", "$C_f$", "$v_{in}$", "$v_{out}$"} <= set(labels)
+    # v_in on the left, v_out on the right, the input element between v_in and the op-amp,
+    # the two feedback branches one above the other, above the input element
+    assert labels["$v_{in}$"][0] < labels["$R_{in}$"][0] < labels["$v_{out}$"][0]
+    assert labels["$R_{in}$"][1] < labels["$R_f$"][1] < labels["$C_f$"][1]
+    assert ax.get_title() == "Active low-pass filter"
+
+
+def test_inverting_stage_rejects_an_unknown_element():
+    with pytest.raises(ValueError, match="element kind must be one of"):
+        drawings.inverting_stage("x", [("memristor", "$M$")], [("resistor", "$R$")])
