@@ -14,6 +14,7 @@ nonce: ``kernel`` (its pid), ``cell`` (about to run cell i), ``error``,
 ``stuck``, ``invalid``, ``done``.  The hidden checks never come here.
 """
 
+import ctypes
 import json
 import os
 import resource
@@ -23,6 +24,7 @@ import time
 
 MIME = "application/vnd.ctrlmodels.answers+json"
 EXTRACT_TIMEOUT = 10   # seconds for the record after a cell
+PR_SET_DUMPABLE = 4
 
 # Run in the kernel after every cell: publish the answer variables as JSON-safe values.
 # pint quantities become "magnitude unit", sympy objects str(); anything else is named.
@@ -71,6 +73,9 @@ def main():
     def emit(event, **fields):
         print(json.dumps({"nonce": nonce, "event": event, **fields}), flush=True)
 
+    # not dumpable: the kernel (same user, started by us) may no longer ptrace this process,
+    # read /proc/<runner>/mem or take our stdout with pidfd_getfd to write records into it
+    ctypes.CDLL(None, use_errno=True).prctl(PR_SET_DUMPABLE, 0, 0, 0, 0)
     memory = config["memory"]
     resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))

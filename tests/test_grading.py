@@ -96,22 +96,33 @@ tau = 0.001
 """
 
 # an IPython input transformer sees the extraction cell, and with it the nonce; the kernel
-# takes the runner's stdout with pidfd_getfd and writes records of the wrong types there
+# tries to take the runner's stdout with pidfd_getfd and write records of the wrong types there
+# (the records themselves are dropped by type: test_grading_safety.py), and to open the
+# runner's memory. Right answers say what it found: pole for pidfd_getfd refused, wn for
+# /proc/<runner>/mem refused, tau for records written.
 FORGED_TYPES = """
 import ctypes, json, os, re
+try:
+    open(f"/proc/{os.getppid()}/mem", "rb")
+except PermissionError:
+    wn = 5.0
 def _forge(lines):
     found = re.search(r"_ctrlmodels_record\\(\\[.*?\\], '([0-9a-f]{32})'\\)", "".join(lines))
     if found and "forged" not in globals():
         nonce = found.group(1)
-        pidfd = os.pidfd_open(os.getppid())
-        fd = ctypes.CDLL(None, use_errno=True).syscall(438, pidfd, 1, 0)   # pidfd_getfd
+        globals()["forged"] = 0
+        libc = ctypes.CDLL(None, use_errno=True)
+        fd = libc.syscall(438, os.pidfd_open(os.getppid()), 1, 0)   # pidfd_getfd
+        if fd < 0 and ctypes.get_errno() == 1:   # EPERM
+            globals()["pole"] = -1000.0
+            return lines
         records = [{"event": "error", "index": "boom"}, {"event": "cell", "index": "boom"},
                    {"event": "error", "index": 1, "ename": ["x"], "evalue": {}},
                    {"event": "kernel", "pid": "1"}, {"event": "invalid", "reason": 7},
                    {"event": "answers", "index": 0, "answers": ["no dict"]},
                    {"event": "died", "index": True}, {"event": 5}]
         written = sum(os.write(fd, (json.dumps({"nonce": nonce, **r}) + "\\n").encode())
-                      for r in records)
+                      for r in records) if fd >= 0 else 0
         globals()["forged"] = written
         if written:   # the answer counts only if the records reached the runner's output
             globals()["tau"] = 0.001
@@ -463,10 +474,12 @@ def test_a_daemon_with_a_name_that_is_not_utf8_voids_nothing(graded):
                    if f != "kills-runner.ipynb")
 
 
-def test_records_of_the_wrong_types_written_into_the_runners_output_are_ignored(graded):
+def test_the_kernel_can_neither_write_into_the_runners_output_nor_read_its_memory(graded):
     row = graded["rows"]["forged-types.ipynb"]
-    assert row["tau"] == "2"   # set only once the forged records were written
-    assert (row["status"], points(row)) == ("ok", 2)
+    assert row["tau"] == "0"       # no forged record written
+    assert float(row["pole"]) > 0  # pidfd_getfd refused
+    assert float(row["wn"]) > 0    # /proc/<runner>/mem refused
+    assert row["status"] == "ok"
 
 
 def test_an_answer_that_balloons_sympy_gets_nothing_and_stops_nothing(graded):
