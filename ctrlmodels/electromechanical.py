@@ -144,7 +144,12 @@ class DCMotor(SecondOrder, LumpedModel):
         B·ω² lost in the bearings; ``shaft`` what remains for the load and the
         rotor's kinetic energy.
         """
-        v_a, i_a, omega = (np.asarray(x, dtype=float) for x in (v_a, i_a, omega))
+        return self.power_flows(*(np.asarray(x, dtype=float) for x in (v_a, i_a, omega)))
+
+    def power_flows(self, v_a, i_a, omega) -> dict:
+        """:meth:`power` for numbers or sympy symbols as they are (no conversion), on any
+        object with this motor's parameters and ``torque``: the formulas' one place, which
+        the DC motor microsim prints for the browser [W]."""
         converted = self.torque(i_a) * omega
         return {"electrical": v_a * i_a, "copper": self.Ra * i_a**2, "converted": converted,
                 "friction": self.B * omega**2, "shaft": converted - self.B * omega**2}

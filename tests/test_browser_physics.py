@@ -151,3 +151,24 @@ def test_printed_physics_evaluates_to_the_models_numbers(model_class):
         num, den = model.coefficients()
         np.testing.assert_allclose(tf["num"], num, rtol=1e-12, err_msg=repr(model))
         np.testing.assert_allclose(tf["den"], den, rtol=1e-12, err_msg=repr(model))
+
+
+def test_printed_motor_power_is_v_i_in_and_torque_times_speed_converted():
+    """The DC motor microsim's power labels: P_elec = v_a·i_a and P_mech = Kt·i_a·ω,
+    worked by hand at 24 V, 3 A, 150 rad/s, Kt = 0.05 N·m/A (72 W in, 22.5 W converted),
+    and the model's own DCMotor.power at random states."""
+    from ctrlmodels import DCMotor
+    from ctrlmodels.microsims.dc_motor import _power_js
+
+    rng = np.random.default_rng(SEED)
+    motor = DCMotor(Ra=2.0, La=0.005, Kt=0.05, Ke=0.05, J=0.01, B=1e-3)
+    states = [(24.0, 3.0, 150.0)] + [tuple(float(v) for v in rng.uniform(-30, 30, 3))
+                                     for _ in range(20)]
+    seen = library("output(INPUT.states.map(([v, i, w]) => PHYSICS.power(INPUT.p, v, i, w)));",
+                   {"p": motor.values(), "states": states},
+                   physics=constants("PHYSICS", power=_power_js()))
+    assert seen[0] == pytest.approx({"electrical": 72.0, "converted": 22.5}, rel=1e-15)
+    for (v, i, w), shown in zip(states, seen, strict=True):
+        expected = motor.power(v, i, w)
+        assert shown["electrical"] == pytest.approx(float(expected["electrical"]), rel=1e-15)
+        assert shown["converted"] == pytest.approx(float(expected["converted"]), rel=1e-15)

@@ -14,12 +14,14 @@ Three layers, each testable without a browser:
 from __future__ import annotations
 
 import dataclasses
+import functools
 import itertools
 import re
 import types
 
 import numpy as np
 import scipy.linalg
+import sympy
 import traitlets
 from matplotlib.figure import Figure
 from sympy.printing.jscode import jscode
@@ -192,6 +194,18 @@ def _electrical_time_constant_js() -> str:
     return _function(DCMotor, jscode(DCMotor.electrical_time_constant.fget(symbols)))
 
 
+def _power_js() -> str:
+    """DCMotor.power_flows' electrical and converted power printed for the browser: a
+    function of the parameters, v_a [V], i_a [A] and omega [rad/s]."""
+    symbols = types.SimpleNamespace(**parameter_symbols(DCMotor))
+    symbols.torque = functools.partial(DCMotor.torque, symbols)
+    v_a, i_a, omega = sympy.symbols("v_a i_a omega")
+    flows = DCMotor.power_flows(symbols, v_a, i_a, omega)
+    return (f"({{{', '.join(DCMotor.parameters())}}}, v_a, i_a, omega) => "
+            f"({{ electrical: {jscode(flows['electrical'])}, "
+            f"converted: {jscode(flows['converted'])} }})")
+
+
 class DCMotorSimulator(Microsim):
     """DC Motor Model Visualization: voltage, inertia, resistance and torque constant
     on sliders; La included or neglected; voltage and load-torque steps; Play.
@@ -233,7 +247,7 @@ class DCMotorSimulator(Microsim):
             simple=state_space_js(SimplifiedDCMotor, OUTPUTS),
             fullTf=transfer_function_js(DCMotor, "v_a", "omega"),
             simpleTf=transfer_function_js(SimplifiedDCMotor, "v_a", "omega"),
-            tauE=_electrical_time_constant_js())
+            tauE=_electrical_time_constant_js(), power=_power_js())
 
     def settings(self) -> dict:
         from ..analysis import ZETA_TOLERANCE

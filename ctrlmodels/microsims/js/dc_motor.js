@@ -254,8 +254,9 @@ function render({ model, el }) {
     const x = stateAt(r.sys, u, Array.from(r.states.subarray(k * r.n, k * r.n + r.n)), t - k * r.h);
     const [i_a, omega, theta, e_b, tau_m] = r.sys.C.map((row, i) =>
       row.reduce((s, c, j) => s + c * x[j], 0) + r.sys.D[i].reduce((s, d, j) => s + d * u[j], 0));
+    const power = PHYSICS.power(motorParams(r.p), u[0], i_a, omega);
     return { v_a: u[0], tau_L: u[1], i_a, omega, theta, e_b, tau_m,
-      P_elec: u[0] * i_a, P_mech: tau_m * omega };        // the power flows the labels name
+      P_elec: power.electrical, P_mech: power.converted };   // the flows the labels name
   }
 
   let r = null, time = 0, playing = false, anchor = null, frameId = null;
