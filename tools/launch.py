@@ -76,9 +76,10 @@ def write_install_cell(path: Path) -> bool:
     cell = install_cell(nb)
     if cell is not None and cell.source == install_cell_source():
         return False
-    if cell is None:
+    if cell is None:            # before the first code cell, or after the title
         cell = nbformat.v4.new_code_cell(metadata={"tags": [INSTALL_TAG]})
-        first_code = next(i for i, c in enumerate(nb.cells) if c.cell_type == "code")
+        first_code = next((i for i, c in enumerate(nb.cells) if c.cell_type == "code"),
+                          min(1, len(nb.cells)))
         nb.cells.insert(first_code, cell)
     cell.source, cell.outputs, cell.execution_count = install_cell_source(), [], None
     nbformat.write(nb, path)
