@@ -146,3 +146,28 @@ def test_binder_builds_the_locked_environment_with_the_package():
     pip = next(d["pip"] for d in environment["dependencies"] if isinstance(d, dict))
     assert pip[-1] == "--editable ."
     assert any(line.startswith("anywidget==") for line in pip), "the widget library, pinned"
+
+
+def test_hub_links_are_the_websites_jupyterhub_button():
+    """The JupyterHub button sphinx-book-theme puts on a page once
+    ``launch_buttons.jupyterhub_url`` is set: the same link, for the same notebook."""
+    from types import SimpleNamespace
+
+    from sphinx_book_theme.header_buttons.launch import add_launch_buttons
+
+    s = launch.settings()
+    _, org, repo = s["url"].rsplit("/", 2)
+    page = "notebooks/04-mass-spring-damper"
+    app = SimpleNamespace(
+        env=SimpleNamespace(doc2path=lambda name: f"{name}.ipynb",
+                            metadata={page: {"kernelspec": {}}}),
+        config={"html_theme_options": {
+            "launch_buttons": {"jupyterhub_url": "https://hub.example.edu",
+                               "notebook_interface": "jupyterlab"},
+            "repository_branch": s["branch"], "path_to_docs": ""}})
+    context = {"pagename": page, "header_buttons": [], "sourcename": f"{page}.ipynb",
+               "github_url": "https://github.com", "github_user": org, "github_repo": repo}
+    add_launch_buttons(app, page, "page.html", context, None)
+    links = [b["url"] for group in context["header_buttons"] for b in group.get("buttons", [])
+             if b.get("text") == "JupyterHub"]
+    assert links == [launch.hub_link("https://hub.example.edu", f"{page}.ipynb")]
