@@ -57,10 +57,12 @@ def test_every_notebook_has_a_set_in_reading_order():
 
 
 @pytest.mark.parametrize("key", SECTION_KEYS)
-def test_section_sets_mix_three_to_five_numeric_symbolic_and_conceptual(key):
+def test_section_sets_mix_three_to_seven_numeric_symbolic_and_conceptual(key):
     s = exercise_set(key)
-    assert 3 <= len(s) <= 5
-    assert {type(e.checker) for e in s} == {Numeric, Symbolic, Choice}
+    assert 3 <= len(s) <= 7                 # five, and two where the student models
+    kinds = {next(k for k in (Numeric, Symbolic, Choice) if isinstance(e.checker, k))
+             for e in s}                    # ElementLaws is a Symbolic
+    assert kinds == {Numeric, Symbolic, Choice}
 
 
 def test_unknown_set_is_refused_with_the_list():

@@ -1,4 +1,4 @@
-"""An exercise (prompt, check, points, hint) and a set of them for one notebook."""
+"""An exercise (prompt, check, points, hint, worked solution) and a set of them for one notebook."""
 
 from __future__ import annotations
 
@@ -44,6 +44,29 @@ def typeset_when_ready(script: str) -> str:
     """jupyterquiz's quiz script with its MathJax timer replaced (see ``_JQ_TYPESET``)."""
     return _JQ_TYPESET.sub(lambda _: _TYPESET_WHEN_READY, script, count=1)
 CHECKS = (Numeric, Symbolic, Choice)
+
+
+def _is_blank(answer) -> bool:
+    """No answer yet: the notebook's placeholder ``...`` or None."""
+    return answer is None or answer is Ellipsis
+
+
+class Solution:
+    """A worked solution (or the request to try first), markdown; renders in a notebook."""
+
+    __slots__ = ("text",)
+
+    def __init__(self, text: str):
+        self.text = text
+
+    def _repr_markdown_(self) -> str:
+        return self.text
+
+    def __str__(self) -> str:
+        return self.text
+
+    def __repr__(self) -> str:
+        return f"Solution({self.text[:60]!r}...)"
 
 
 def markdown_to_html(text: str) -> str:
@@ -116,6 +139,9 @@ class Exercise:
         Points the exercise is worth [points], > 0.
     hint : str
         A hint shown on request and after a wrong answer, markdown [-].
+    solution : str
+        A worked solution, markdown [-]; ``exercise.solution()`` shows it once an
+        answer has been checked (before that it asks for an attempt first).
 
     Notes
     -----
@@ -130,10 +156,11 @@ class Exercise:
     (1.0, 0.0)
     """
 
-    __slots__ = ("key", "prompt", "checker", "points", "hint", "_quiz")
+    __slots__ = ("key", "prompt", "checker", "points", "hint", "_quiz", "worked_solution",
+                 "_attempted")
 
     def __init__(self, key: str, prompt: str, check: Numeric | Symbolic | Choice,
-                 points: float = 1, hint: str = ""):
+                 points: float = 1, hint: str = "", solution: str = ""):
         if not isinstance(key, str) or not _KEY.fullmatch(key):
             raise ValueError(f"key must be a name such as 'tau' (letters, digits, _ and -), "
                              f"got {key!r}")
@@ -145,8 +172,11 @@ class Exercise:
             raise ValueError(f"points must be > 0 [points], got {points!r}")
         if not isinstance(hint, str):
             raise TypeError(f"hint must be a str, got {hint!r}")
+        if not isinstance(solution, str):
+            raise TypeError(f"solution must be a str, got {solution!r}")
         for name, value in (("key", key), ("prompt", prompt.strip()), ("checker", check),
-                            ("points", float(points)), ("hint", hint.strip()), ("_quiz", None)):
+                            ("points", float(points)), ("hint", hint.strip()), ("_quiz", None),
+                            ("worked_solution", solution.strip()), ("_attempted", False)):
             object.__setattr__(self, name, value)
 
     def __setattr__(self, name, value):
@@ -159,7 +189,8 @@ class Exercise:
     def __eq__(self, other) -> bool:
         if not isinstance(other, Exercise):
             return NotImplemented
-        return all(getattr(self, n) == getattr(other, n) for n in self.__slots__[:5])
+        return all(getattr(self, n) == getattr(other, n)
+                   for n in (*self.__slots__[:5], "worked_solution"))
 
     __hash__ = None
 
@@ -181,7 +212,10 @@ class Exercise:
         Feedback
             Points out of ``self.points`` [points]; a wrong answer carries the hint.
         """
+        blank = getattr(self.checker, "is_blank", _is_blank)
         try:
+            if not blank(answer):
+                object.__setattr__(self, "_attempted", True)
             feedback = self.checker.check(answer)
         except Exception as exc:       # a check must never take a notebook down
             feedback = Feedback.wrong(f"Could not check this answer ({type(exc).__name__}).")
@@ -190,6 +224,20 @@ class Exercise:
             feedback = Feedback(False, f"{feedback.message} *Hint:* {self.hint}",
                                 feedback.points, feedback.max_points)
         return feedback
+
+    def solution(self) -> Solution:
+        """The worked solution, once an answer to this exercise has been checked.
+
+        Before any attempt (an answer other than None or ``...`` given to
+        :meth:`check`) it says to try first, and shows the hint.
+        """
+        if not self.worked_solution:
+            return Solution(f"**{self.key}** has no worked solution; its hint: {self.hint}")
+        if not self._attempted:
+            hint = f" *Hint:* {self.hint}" if self.hint else ""
+            return Solution(f"Try **{self.key}** first: the worked solution opens once you "
+                            f"have checked an answer with `.check(...)`.{hint}")
+        return Solution(f"**Worked solution of {self.key}.**\n\n{self.worked_solution}")
 
     def _repr_markdown_(self) -> str:
         points = f"{self.points:g} point" + ("" if self.points == 1 else "s")
@@ -200,6 +248,9 @@ class Exercise:
                      f"{self.checker.answer_format}.")
         if self.hint:
             parts.append(f"<details><summary>Hint</summary>\n\n{self.hint}\n\n</details>")
+        if self.worked_solution:
+            parts.append("*Worked solution:* call `.solution()` on this exercise once you have "
+                         "checked an answer.")
         return "\n\n".join(parts)
 
     def to_quiz(self) -> dict:

@@ -12,6 +12,7 @@ import math
 import sympy
 
 from ..analysis import DAMPING_CLASSES
+from ..derivation import Laws, Signal, time_signal, transfer_function
 from ..mechanical import GearTrain, Lever, MassSpringDamper, Pendulum, RotationalSystem
 from ._build import Q, chapter_unit
 from .choice import Choice
@@ -20,12 +21,75 @@ from .numeric import Numeric
 from .symbolic import Symbolic
 
 
+def _positive(names: str) -> dict[str, sympy.Symbol]:
+    """Positive parameter symbols by name, for a system no model class describes."""
+    return {x.name: x for x in sympy.symbols(names, positive=True)}
+
+
+def collected(tf):
+    """A transfer function shown with numerator and denominator collected in powers of s."""
+    s = sympy.Symbol("s")
+    num, den = sympy.fraction(sympy.cancel(tf))
+    return sympy.collect(sympy.expand(num), s) / sympy.collect(sympy.expand(den), s)
+
+
+def two_mass_laws() -> Laws:
+    """Two masses: m1, pushed by f, on a spring k1 to the wall; a spring k2 couples it to
+    m2, which has a damper b to ground.  Positions from rest, to the right."""
+    m1, m2, k1, k2, b = _positive("m1 m2 k1 k2 b").values()
+    f, x1, v1, x2, v2 = (time_signal(n) for n in ("f", "x1", "v1", "x2", "v2"))
+    return Laws(
+        signals=(Signal("f", "N", "force on mass 1"), Signal("x1", "m", "position of mass 1"),
+                 Signal("v1", "m/s", "velocity of mass 1"),
+                 Signal("x2", "m", "position of mass 2"),
+                 Signal("v2", "m/s", "velocity of mass 2")),
+        element_laws=(sympy.Eq(v1, x1.diff()), sympy.Eq(v2, x2.diff())),
+        conservation_laws=(sympy.Eq(m1 * v1.diff(), f - k1 * x1 - k2 * (x1 - x2)),
+                           sympy.Eq(m2 * v2.diff(), k2 * (x1 - x2) - b * v2)),
+        conservation_name="Newton's second law for each mass",
+        states=("x1", "v1", "x2", "v2"), inputs=("f",))
+
+
+def series_springs_laws() -> Laws:
+    """A mass m with a damper b to ground, tied to the wall by springs k1 (at the wall) and
+    k2 (at the mass) joined end to end at a massless joint x_j."""
+    m, b, k1, k2 = _positive("m b k1 k2").values()
+    f, x, v, x_j, f_1, f_2 = (time_signal(n) for n in ("f", "x", "v", "x_j", "f_1", "f_2"))
+    return Laws(
+        signals=(Signal("f", "N", "applied force"), Signal("x", "m", "position of the mass"),
+                 Signal("v", "m/s", "velocity"), Signal("x_j", "m", "position of the joint"),
+                 Signal("f_1", "N", "force in spring k1"),
+                 Signal("f_2", "N", "force in spring k2")),
+        element_laws=(sympy.Eq(f_1, k1 * x_j), sympy.Eq(f_2, k2 * (x - x_j)),
+                      sympy.Eq(v, x.diff())),
+        conservation_laws=(sympy.Eq(m * v.diff(), f - b * v - f_2), sympy.Eq(0, f_2 - f_1)),
+        conservation_name="Newton's second law for the mass; force balance of the massless "
+                          "joint",
+        states=("x", "v"), inputs=("f",))
+
+
 def mass_spring_damper() -> ExerciseSet:
-    """Notebook 04: the mass-spring-damper."""
+    """Notebook 04: the mass-spring-damper; then two systems the notebook does not model."""
     msd = MassSpringDamper(m=0.5, b=10.0, k=200.0)
     force = 10.0                                            # [N]
     stiffer = dataclasses.replace(msd, b=2 * msd.b)
     zeta = stiffer.zeta
+    two = two_mass_laws()
+    two_symbols = _positive("m1 m2 k1 k2 b")
+    x2_f = transfer_function(two, "f", "x2")
+    x1_f = transfer_function(two, "f", "x1")
+    series = series_springs_laws()
+    series_symbols = _positive("m b k1 k2")
+    x_f = transfer_function(series, "f", "x")
+    m, b, k = msd.symbols().values()
+    one_spring = {m: series_symbols["m"], b: series_symbols["b"]}
+    k1, k2 = series_symbols["k1"], series_symbols["k2"]
+    s = sympy.Symbol("s")
+
+    def one_spring_of(stiffness):                   # the notebook's model with k replaced
+        return msd.tf_symbolic().subs({**one_spring, k: stiffness})
+
+    k_eq = sympy.factor(sympy.cancel(1 / x_f - 1 / one_spring_of(0)))  # what the springs add
     return ExerciseSet("04-mass-spring-damper", "Self-check: the mass-spring-damper", [
         Exercise(
             "wn",
@@ -67,6 +131,45 @@ def mass_spring_damper() -> ExerciseSet:
                                      "without overshoot.",
                 "overdamped": f"That needs ζ > 1; doubling b doubles ζ to {zeta:.3g}."}),
             hint="ζ is proportional to b."),
+        Exercise(
+            "two_mass",
+            "A new system: mass `m1` is tied to the wall by a spring `k1` and pushed by the "
+            "force $f$; a second spring `k2` couples it to a mass `m2`, which slides on a damper "
+            "`b` to ground. Write $X_2(s)/F(s)$, from the force to the position of the *second* "
+            "mass, in terms of `m1`, `m2`, `k1`, `k2`, `b` and `s`.",
+            Symbolic(x2_f, two_symbols, alternatives={
+                "X1/F, the position of the pushed mass": x1_f}),
+            hint="One Newton's law per mass; k2 pulls on both with k2·(x1 - x2). Solve the "
+                 "second for X1 and put it into the first.",
+            solution=(
+                "Newton for each mass, transformed with zero initial conditions:\n\n"
+                "$m_1 s^2 X_1 = F - k_1 X_1 - k_2 (X_1 - X_2)$ and "
+                "$m_2 s^2 X_2 = k_2 (X_1 - X_2) - b s X_2$.\n\n"
+                "The second gives $X_1 = (m_2 s^2 + b s + k_2) X_2 / k_2$; put into the first "
+                "and divided by $F$:\n\n"
+                f"$$\\frac{{X_2(s)}}{{F(s)}} = {sympy.latex(collected(x2_f))}$$\n\n"
+                "Fourth order: two masses and two springs, four energy stores. At DC "
+                f"$X_2/F \\to {sympy.latex(x2_f.subs(s, 0))}$: only `k1` holds a steady force, "
+                "`k2` and the damper carry none, so both masses end up at $F/k_1$.")),
+        Exercise(
+            "series_springs",
+            "A new system: a mass `m` slides on a damper `b` to ground and is tied to the wall "
+            "by two springs `k1` and `k2` in series (joined end to end, nothing at the "
+            "joint). A force $f$ pushes the mass. Write $X(s)/F(s)$ in terms of `m`, `b`, `k1`, "
+            "`k2` and `s`.",
+            Symbolic(x_f, series_symbols, alternatives={
+                "the springs added as if side by side (k1 + k2)": one_spring_of(k1 + k2),
+                "only one spring (k1)": one_spring_of(k1)}),
+            hint="The joint has no mass, so both springs carry the same force; their "
+                 "stretches add.",
+            solution=(
+                "Call $x_j$ the joint's position. The massless joint balances "
+                "$k_1 x_j = k_2 (x - x_j)$, so $x_j = k_2 x/(k_1 + k_2)$ and the spring force on "
+                f"the mass is $k_2 (x - x_j) = {sympy.latex(k_eq)}\\,x$: springs in series "
+                "add like resistors in parallel. Newton for the mass, "
+                "$m s^2 X = F - b s X - k_{eq} X$, gives\n\n"
+                f"$$\\frac{{X(s)}}{{F(s)}} = {sympy.latex(collected(x_f))}$$\n\n"
+                "the notebook's model with $k = k_{eq}$, softer than either spring alone.")),
     ])
 
 

@@ -8,8 +8,11 @@ from __future__ import annotations
 
 import math
 
+import sympy
+
 from ..analogies import analog, analog_signal, correspondence
 from ..electrical import ParallelRC, ParallelRLC, SeriesRLC
+from ..derivation import Laws, Signal, time_signal, transfer_function
 from ..electromechanical import DCMotor, FieldControlledMotor, MotorDrivenMass
 from ..fluid import LiquidTank, TurbulentTank
 from ..mechanical import MassSpringDamper
@@ -18,7 +21,8 @@ from ._build import ELEMENTS, ORDINALS, Q, order
 from .choice import Choice
 from .exercise import Exercise, ExerciseSet
 from .numeric import Numeric
-from .symbolic import Symbolic
+from .sets_mechanics import collected
+from .symbolic import ElementLaws, Symbolic
 
 
 def dc_motors() -> ExerciseSet:
@@ -84,8 +88,52 @@ def dc_motors() -> ExerciseSet:
     ])
 
 
+def voice_coil_symbols() -> dict[str, sympy.Symbol]:
+    """The voice-coil actuator's parameters: R [Ω], L [H], K_f [N/A = V·s/m], m [kg],
+    k [N/m]."""
+    return {x.name: x for x in sympy.symbols("R L K_f m k", positive=True)}
+
+
+#: A student's laws of the voice coil, as the notebook's cell starts them (the worked
+#: solution fills in the ...).
+VOICE_COIL_CODE = """\
+R, L, K_f, m, k = sympy.symbols("R L K_f m k", positive=True)
+v_in, i, x, v = (time_signal(n) for n in ("v_in", "i", "x", "v"))
+coil = Laws(
+    signals=(Signal("v_in", "V", "coil voltage"), Signal("i", "A", "coil current"),
+             Signal("x", "m", "cone position"), Signal("v", "m/s", "cone velocity")),
+    element_laws=(sympy.Eq(v, x.diff()),),
+    conservation_laws=({kvl},
+                       {newton}),
+    conservation_name="KVL around the coil; Newton's second law for the cone",
+    states=("i", "x", "v"), inputs=("v_in",))"""
+VOICE_COIL_LAWS = {"kvl": "sympy.Eq(v_in, R * i + L * i.diff() + K_f * v)",
+                   "newton": "sympy.Eq(m * v.diff(), K_f * i - k * x)"}
+
+
+def voice_coil_laws(back_emf: bool = True) -> Laws:
+    """A voice-coil actuator: a coil (R, L) in a magnet's field drives a cone of mass m on a
+    suspension spring k; force K_f·i on the cone, back-EMF K_f·v in the coil (without
+    ``back_emf``: the back-EMF forgotten, the common slip)."""
+    R, L, K_f, m, k = voice_coil_symbols().values()
+    names = ("v_in", "i", "x", "v", "e_b", "f_c", "f_k")
+    v_in, i, x, v, e_b, f_c, f_k = (time_signal(n) for n in names)
+    return Laws(
+        signals=(Signal("v_in", "V", "coil voltage"), Signal("i", "A", "coil current"),
+                 Signal("x", "m", "cone position"), Signal("v", "m/s", "cone velocity"),
+                 Signal("e_b", "V", "back-EMF"), Signal("f_c", "N", "coil force"),
+                 Signal("f_k", "N", "spring force")),
+        element_laws=(sympy.Eq(e_b, K_f * v if back_emf else 0), sympy.Eq(f_c, K_f * i),
+                      sympy.Eq(f_k, k * x), sympy.Eq(v, x.diff())),
+        conservation_laws=(sympy.Eq(v_in, R * i + L * i.diff() + e_b),
+                           sympy.Eq(m * v.diff(), f_c - f_k)),
+        conservation_name="KVL around the coil; Newton's second law for the cone",
+        states=("i", "x", "v"), inputs=("v_in",))
+
+
 def modeling_procedure() -> ExerciseSet:
-    """Notebook 09: the eight steps, on a motor driving a mass through gears."""
+    """Notebook 09: the eight steps, on a motor driving a mass through gears; then a voice
+    coil, a system the notebook does not model."""
     plant = MotorDrivenMass(Ra=1.0, La=0.5e-3, Kt=0.05, Ke=0.05, J_m=1e-4, B_m=1e-5, N=10.0,
                             r=0.02, m=2.0, b=5.0)
     reflected = plant.reflected_motor()
@@ -97,6 +145,13 @@ def modeling_procedure() -> ExerciseSet:
     full_order = ORDINALS[order(plant.tf())]
     reduced_order = ORDINALS[order(plant.assembled_tf(neglect_La=True))]
     laws = plant.laws().conservation_name
+    coil_symbols = voice_coil_symbols()
+    coil_x = transfer_function(voice_coil_laws(), "v_in", "x")
+    coil_no_emf = transfer_function(voice_coil_laws(back_emf=False), "v_in", "x")
+    coil_v = transfer_function(voice_coil_laws(), "v_in", "v")
+    L_coil = coil_symbols["L"]
+    coil_fast = sympy.cancel(coil_x.subs(L_coil, 0))
+    filled = VOICE_COIL_CODE.format(**VOICE_COIL_LAWS)
     law_options = ["Kirchhoff's current law at the motor terminals only", laws,
                    "Newton's law for the mass only", "Conservation of energy in the gears only"]
     return ExerciseSet("09-modeling-procedure", "Self-check: the modeling procedure", [
@@ -152,6 +207,47 @@ def modeling_procedure() -> ExerciseSet:
                 "the mass's speed, not its position": r / N * simple.tf_symbolic("omega"),
                 "the gear ratio upside down (N/r)": N / r * simple.tf_symbolic("theta")}),
             hint="x = (r/N)·θ, and Θ/V_a = (Ω/V_a)/s."),
+        Exercise(
+            "coil_laws",
+            "A new system, modeled in code: a *voice-coil actuator* (a loudspeaker's motor). "
+            "A coil of resistance `R` and inductance `L` sits in a magnet's field; the current "
+            "$i$ pushes the cone of mass `m` with the force $K_f i$, a suspension spring `k` "
+            "pulls it back, and the moving coil induces the back-EMF $K_f v$. Write the laws "
+            "(steps 3 and 4) as a `Laws(...)`, the form `plant.laws()` has, with input `v_in` "
+            "and output `x`: the check derives $X(s)/V_{in}(s)$ from them (steps 6 and 7) and "
+            "compares it with the key.",
+            ElementLaws(coil_x, coil_symbols, "v_in", "x", alternatives={
+                "the model without the back-EMF": coil_no_emf,
+                "V/V_in, the cone's velocity instead of its position": coil_v}),
+            hint="Two balances: KVL around the coil, $v_{in} = R i + L\\,di/dt + K_f v$, and "
+                 "Newton for the cone, $m\\,dv/dt = K_f i - k x$.",
+            solution=(
+                "One balance per energy domain: KVL around the coil and Newton for the cone; "
+                "the element laws $e_b = K_f v$, $f = K_f i$, $f_k = k x$ and $v = dx/dt$ go "
+                "straight into them:\n\n```python\n" + filled + "\n```\n\n"
+                "The three states are $i$ (the coil's magnetic energy), $x$ (the spring's) and "
+                "$v$ (the cone's kinetic energy), and the derivation gives\n\n"
+                f"$$\\frac{{X(s)}}{{V_{{in}}(s)}} = {sympy.latex(collected(coil_x))}$$\n\n"
+                "Without the back-EMF term the $K_f^2 s$ damping vanishes: the coil's "
+                "electrical damping is the only damping this cone has.")),
+        Exercise(
+            "coil_fast",
+            "Step 8 for the voice coil: neglect the coil's inductance (`L` = 0). Give "
+            "$X(s)/V_{in}(s)$ in terms of `R`, `K_f`, `m`, `k` and `s`.",
+            Symbolic(coil_fast, {n: x for n, x in coil_symbols.items() if n != "L"},
+                     alternatives={"the model without the back-EMF":
+                                   sympy.cancel(coil_no_emf.subs(L_coil, 0))}),
+            hint="With L = 0 the KVL gives $i = (v_{in} - K_f v)/R$: the back-EMF acts as a "
+                 "damper of strength $K_f^2/R$.",
+            solution=(
+                "With $L = 0$ the current follows the voltage at once, "
+                "$I = (V_{in} - K_f s X)/R$. Newton for the cone, "
+                "$m s^2 X = K_f I - k X$, then reads "
+                "$(m s^2 + (K_f^2/R) s + k) X = (K_f/R) V_{in}$:\n\n"
+                f"$$\\frac{{X(s)}}{{V_{{in}}(s)}} = {sympy.latex(collected(coil_fast))}$$\n\n"
+                "a mass-spring-damper (notebook 04) with $b = K_f^2/R$, driven by the force "
+                "$K_f v_{in}/R$: the order drops from three to two, as $L_a$ did for the "
+                "motor.")),
     ])
 
 

@@ -336,3 +336,101 @@ class Symbolic:
             answers.append({"answer": f"${sympy.latex(value)}$", "correct": False,
                             "feedback": message})
         return {"question": "", "type": "many_choice", "answers": answers}
+
+
+class ElementLaws(Symbolic):
+    """A model the student writes as :class:`~ctrlmodels.derivation.Laws`, as a model's
+    ``laws()`` returns them; correct when the transfer function derived from them
+    (:func:`~ctrlmodels.derivation.transfer_function`) equals ``expected``.
+
+    The derived transfer function is then judged as a :class:`Symbolic` answer, with
+    its diagnoses; a transfer function typed as a string or expression is accepted too
+    (that is what the kernel-free quiz asks for).
+
+    Parameters
+    ----------
+    expected, symbols, variable, alternatives
+        As for :class:`Symbolic` [-].
+    input, output : str
+        Names of the signals the transfer function goes from and to, e.g. ``"v_in"``,
+        ``"x"`` [-].
+
+    Examples
+    --------
+    >>> from ctrlmodels.derivation import Laws, Signal, time_signal
+    >>> R, C = sympy.symbols("R C", positive=True)
+    >>> v_in, v_C, i = (time_signal(n) for n in ("v_in", "v_C", "i"))
+    >>> rc = Laws((Signal("v_in", "V", "input"), Signal("v_C", "V", "capacitor voltage"),
+    ...            Signal("i", "A", "current")), (sympy.Eq(i, C * v_C.diff()),),
+    ...           (sympy.Eq(v_in, R * i + v_C),), "KVL", ("v_C",), ("v_in",))
+    >>> check = ElementLaws(1 / (R * C * sympy.Symbol("s") + 1), {"R": R, "C": C}, "v_in", "v_C")
+    >>> bool(check.check(rc))
+    True
+    """
+
+    input: str
+    output: str
+
+    def __init__(self, expected, symbols: Mapping[str, sympy.Symbol], input: str, output: str,
+                 variable: str = "s", alternatives: Mapping[str, sympy.Expr] | None = None):
+        super().__init__(expected, symbols, variable, alternatives)
+        object.__setattr__(self, "input", str(input))
+        object.__setattr__(self, "output", str(output))
+
+    def __eq__(self, other) -> bool:
+        return (isinstance(other, ElementLaws) and super().__eq__(other)
+                and (self.input, self.output) == (other.input, other.output))
+
+    __hash__ = None
+
+    @property
+    def answer_format(self) -> str:
+        return (f"the element and conservation laws as a `Laws(...)` (the form a model's "
+                f"`laws()` returns), with input `{self.input}` and output `{self.output}`; "
+                "or the transfer function as a string")
+
+    @staticmethod
+    def is_blank(answer) -> bool:
+        """No answer yet: None, ``...``, or laws with a ``...`` still in them."""
+        from ..derivation import Laws
+        if answer is None or answer is Ellipsis:
+            return True
+        return isinstance(answer, Laws) and any(
+            law is Ellipsis for law in (*answer.element_laws, *answer.conservation_laws))
+
+    def _read(self, answer) -> sympy.Expr:
+        from ..derivation import Laws, transfer_function
+        if callable(answer) and not isinstance(answer, sympy.Basic):
+            answer = answer()                   # a laws() function, not yet called
+        if not isinstance(answer, Laws):
+            return super()._read(answer)
+        if self.is_blank(answer):
+            raise AnswerError("Not finished yet: replace each ... in the laws by an equation, "
+                              "sympy.Eq(left side, right side).")
+        laws = (*answer.element_laws, *answer.conservation_laws)
+        for law in laws:
+            if not isinstance(law, sympy.Equality):
+                raise AnswerError(f"{_short(law)} is not an equation: write each law as "
+                                  "sympy.Eq(left side, right side).")
+        names = [sig.name for sig in answer.signals]
+        for role, name in (("input", self.input), ("output", self.output)):
+            if name not in names:
+                raise AnswerError(f"The laws have no signal {name!r}, the {role} asked for; "
+                                  f"their signals are {', '.join(names)}.")
+        if self.input not in answer.inputs:
+            raise AnswerError(f"{self.input!r} must be among the laws' inputs, "
+                              f"inputs=({self.input!r},).")
+        missing = AnswerError(f"These laws do not fix {self.output} for a given "
+                              f"{self.input}: is a law missing (one per element and one "
+                              "balance per node or body)?")
+        try:
+            derived = transfer_function(answer, self.input, self.output)
+        except ArithmeticError:
+            raise missing from None
+        except Exception as exc:
+            raise AnswerError(f"Could not solve these laws ({type(exc).__name__}): is every "
+                              "signal in them declared in signals, as time_signal(name)?"
+                              ) from None
+        if derived.atoms(sympy.core.function.AppliedUndef):    # a signal left undetermined
+            raise missing
+        return super()._read(derived)
