@@ -37,7 +37,7 @@ def test_the_cell_installs_from_the_repository_and_branch_of_the_settings():
     s = launch.settings()
     assert launch.requirement() == f"ctrlmodels @ git+{s['url']}.git@{s['branch']}"
     assert f'"{launch.requirement()}"' in launch.install_cell_source()
-    assert len(launch.install_cell_source().splitlines()) <= 12     # short, and readable
+    assert len(launch.install_cell_source().splitlines()) <= 15     # short, and readable
 
 
 @pytest.fixture(scope="module")

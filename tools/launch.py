@@ -28,7 +28,11 @@ SOURCE_VARIABLE = "CTRLMODELS_SOURCE"    # what the cell installs, if set (tests
 INSTALL_CELL = '''\
 # On Colab or a bare JupyterHub image this installs the course's package (once);
 # where ctrlmodels is installed (run.py lab, Binder, the website) it does nothing.
-import importlib.util, os, subprocess, sys
+import importlib.util
+import os
+import subprocess
+import sys
+
 if importlib.util.find_spec("ctrlmodels") is None:
     source = os.environ.get("{variable}", "{requirement}")
     print(f"Installing ctrlmodels from {{source}} ...")

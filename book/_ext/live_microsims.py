@@ -66,6 +66,10 @@ def live_page(body: str, static: str) -> tuple[str, int]:
     manager_state = {"version_major": 2, "version_minor": 0, "state": state}
     paths = {"anywidget": f"{static}/anywidget", "@jupyter-widgets/html-manager/dist": static}
     scripts = (
+        # the theme's FontAwesome would rescan every node a microsim draws (its mutation
+        # observer: 19 ms a DC motor move); the page's icons are in its HTML, converted once
+        "<script>window.FontAwesomeConfig = "
+        "{...(window.FontAwesomeConfig || {}), observeMutations: false};</script>"
         f'<script type="{WIDGET_STATE}">{_script_json(manager_state)}</script>'
         f'<script src="{static}/require.js"></script>'
         # anywidget's module, and the manager's own files (its fonts) from here too

@@ -175,6 +175,9 @@ def test_microsim_is_live_in_the_page_without_a_kernel(open_page, path):
                               ".map((n) => n.textContent)"
                               ".filter((t) => t.includes('microsim-static'))")
     assert len(fallbacks) == 1 and 'alt="' in fallbacks[0]
+    # the theme's icons are drawn once, and FontAwesome does not rescan what a move draws
+    assert page.evaluate("() => window.FontAwesomeConfig.observeMutations") is False
+    assert page.locator("svg.svg-inline--fa").count() > 0, "the theme's icons are drawn"
 
 
 def test_a_live_microsim_page_stays_within_its_download_budget(browser, site):
