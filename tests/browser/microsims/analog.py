@@ -15,7 +15,7 @@ from ctrlmodels.microsims._view import eng
 from ctrlmodels.microsims.analog_comparison import (DEFAULTS, POINTS, RANGES, SPEED, STEPS,
                                                     TARGETS, analog_responses, readout_rows)
 
-from .common import close_to_reference, evaluate, install
+from .common import close_to_reference, evaluate, install, sample_frames
 
 POSITIONS = {n: round((RANGES[n][1] - RANGES[n][0]) / STEPS[n]) for n in ("wn", "zeta")}
 RANDOM_POINTS = 200
@@ -51,21 +51,9 @@ OBSERVE_JS = """
 })
 """
 
-SAMPLE_JS = """
-([root, action, seconds]) => new Promise((resolve) => {
-  const samples = [];
-  root.querySelector(`button[data-action="${action}"]`).click();
-  const begin = performance.now();
-  const step = (stamp) => {
-    const d = root.dataset;
-    samples.push({ stamp, time: Number(d.time), x: Number(d.x), y: Number(d.y),
-      bar: Number(d.bar), playing: d.playing === "true" });
-    if (performance.now() - begin < seconds * 1000) requestAnimationFrame(step);
-    else resolve(samples);
-  };
-  requestAnimationFrame(step);
-})
-"""
+# what a frame shows while it plays
+FRAME_RECORD = """{ stamp, time: Number(d.time), x: Number(d.x), y: Number(d.y),
+      bar: Number(d.bar), playing: d.playing === "true" }"""
 
 
 def settings_to_try(rng: np.random.Generator) -> list[dict]:
@@ -152,7 +140,7 @@ def check_playing(page, root, handle, toggles) -> None:
                                              "analogy": analogy}]])
         wn, zeta = 3.0, 0.1
         assert float(root.evaluate("el => el.dataset.wn")) == wn
-        samples = [s for s in evaluate(page, SAMPLE_JS, [handle, "step", 1.5])
+        samples = [s for s in sample_frames(page, handle, "step", 1.5, FRAME_RECORD)
                    if s["playing"] and s["time"] > 0]
         # frames enough to fit the clock (a loaded machine paints fewer than 60 a second)
         assert len(samples) > 10, f"{len(samples)} frames in 1.5 s"

@@ -49,6 +49,30 @@ def evaluate(page, function: str, args):
     return json.loads(text)
 
 
+# click a button, then record what the page shows at each frame for `seconds` of its clock
+_FRAMES_JS = """
+([root, action, seconds]) => new Promise((resolve) => {
+  const samples = [];
+  root.querySelector(`button[data-action="${action}"]`).click();
+  const begin = performance.now();
+  const step = (stamp) => {
+    const d = root.dataset;
+    samples.push(RECORD);
+    if (performance.now() - begin < seconds * 1000) requestAnimationFrame(step);
+    else resolve(samples);
+  };
+  requestAnimationFrame(step);
+})
+"""
+
+
+def sample_frames(page, root_handle, action: str, seconds: float, record: str) -> list[dict]:
+    """Click the button ``action``, then ``record`` once a frame for ``seconds`` [s]: a
+    JavaScript object expression over ``root``, ``d`` (its dataset) and ``stamp`` (the
+    frame's time stamp [ms])."""
+    return evaluate(page, _FRAMES_JS.replace("RECORD", record), [root_handle, action, seconds])
+
+
 def close_to_reference(shown, expected, full_scale: float, what: str) -> None:
     """The curve the page shows equals the Python reference within 1e-6 of full scale."""
     shown, expected = np.asarray(shown, float), np.asarray(expected, float)

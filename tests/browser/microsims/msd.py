@@ -14,7 +14,7 @@ from ctrlmodels.microsims.msd_simulator import (POINTS, RANGES, REGIME_COLORS,
                                                 REGIME_DASHES, SPEED, STEP_FORCE, STEPS,
                                                 msd_response, readout_rows)
 
-from .common import close_to_reference, evaluate, install
+from .common import close_to_reference, evaluate, install, sample_frames
 
 NAMES = ("m", "b", "k")
 POSITIONS = {n: round((RANGES[n][1] - RANGES[n][0]) / STEPS[n]) for n in NAMES}
@@ -46,24 +46,11 @@ OBSERVE_JS = """
 })
 """
 
-# sample the frames the page draws for `seconds` of wall time after a click
-SAMPLE_JS = """
-([root, action, seconds]) => new Promise((resolve) => {
-  const samples = [];
-  root.querySelector(`button[data-action="${action}"]`).click();
-  const begin = performance.now();
-  const step = (stamp) => {
-    const d = root.dataset;
-    samples.push({ stamp, now: performance.now(), time: Number(d.time), x: Number(d.x),
+# what a frame shows while it plays
+FRAME_RECORD = """{ stamp, now: performance.now(), time: Number(d.time), x: Number(d.x),
       v: Number(d.v), fb: Number(d.fb), playing: d.playing === "true",
       shift: Number(root.querySelector("rect.mass").dataset.shift),
-      damper: Number(root.querySelector("path.damper-force").dataset.length) });
-    if (performance.now() - begin < seconds * 1000) requestAnimationFrame(step);
-    else resolve(samples);
-  };
-  requestAnimationFrame(step);
-})
-"""
+      damper: Number(root.querySelector("path.damper-force").dataset.length) }"""
 
 
 def settings_to_try(rng: np.random.Generator) -> list[dict]:
@@ -160,7 +147,7 @@ def check_real_time(page, root, handle) -> None:
         values = {n: float(root.evaluate(f"el => el.dataset.{n}")) for n in NAMES}
         model = MassSpringDamper(**values)
         assert (values["b"], values["k"]) == (0.5, 100.0), values
-        samples = evaluate(page, SAMPLE_JS, [handle, "step", seconds])
+        samples = sample_frames(page, handle, "step", seconds, FRAME_RECORD)
         playing = [s for s in samples if s["playing"] and s["time"] > 0]
         assert len(playing) > 8 * seconds, f"{len(playing)} frames in {seconds} s"
         stamps = np.array([s["stamp"] for s in playing]) / 1000
