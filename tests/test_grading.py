@@ -31,8 +31,10 @@ from instructor import assign, grade, sandbox, source  # noqa: E402
 pytestmark = pytest.mark.integration   # runs kernels: not in run.py test --quick
 
 SOURCE = ROOT / "instructor" / "sources" / "01-circuits-and-mechanics.ipynb"
-# under load a cell importing ctrlmodels takes 5 to 10 s, the solution's 25 cells 20 s and more
-TIMEOUT, CELL_TIMEOUT, JOBS = 40, 20, 2
+# a cell importing ctrlmodels takes 1.4 s on a quiet machine, the solution's 25 cells 2 s:
+# the limits leave ten times that for a loaded one, and bound the runaways' share of the
+# batch (the loop and the stubborn loop run to them)
+TIMEOUT, CELL_TIMEOUT, JOBS = 20, 10, 2
 CHECK_TIMEOUT = 5   # the right answers' checks take well under 1 s
 ISOLATED = os.geteuid() == 0 or shutil.which("bwrap") is not None
 BWRAP = shutil.which("bwrap") is not None
