@@ -20,7 +20,8 @@ from matplotlib.patches import Circle, FancyArrowPatch, Polygon, Rectangle
 __all__ = ["REGIME_LINESTYLES", "regime_style", "zigzag", "mass_spring_damper", "gear_pair",
            "two_stage_gear_train", "lever",
            "motor_driven_mass", "analog_trio", "torsional_pendulum", "pendulum", "dc_motor",
-           "liquid_tank", "thermal_mass", "inverting_stage"]
+           "liquid_tank", "thermal_mass", "inverting_stage", "rc_circuit", "rl_circuit",
+           "series_rlc"]
 
 FORCE_COLOR = "#d62728"
 MASS_COLOR = "#9ecae1"
@@ -685,3 +686,118 @@ def inverting_stage(title: str, inputs, feedback, *, ax=None, figsize=(4.6, 2.6)
     ax.set_axis_off()
     ax.set_title(title, fontsize=11, pad=16)
     return ax
+
+
+def _source_loop(ax, figsize, title, elements):
+    """A voltage source $v_{in}$ drawn upwards, then ``elements`` round the loop."""
+    import schemdraw
+    import schemdraw.elements as elm
+
+    ax = _axes(ax, figsize)
+    d = schemdraw.Drawing(canvas=ax)
+    d.config(unit=2.5, fontsize=12)
+    d += elm.SourceV().up().label("$v_{in}$")
+    for element in elements:
+        d += element
+    d.draw(show=False)
+    ax.set_axis_off()
+    if title:
+        ax.set_title(title, fontsize=11, pad=18)
+    return ax
+
+
+def rc_circuit(ax=None, *, title="Series RC circuit, output $v_C$"):
+    """The series RC circuit of notebook 01: the source $v_{in}$, $R$ along the top and
+    $C$ down the right side, with the voltages $v_R$ and $v_C$ (the output) marked.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; a new 4.2 x 2.6 in figure when None.
+    title : str
+        Title of the axes ("" for none).
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes, with the labels $v_{in}$ (left), $R$ and "+ $v_R$ −" (top, + on the
+        source's side) and $C$ and "+ $v_C$ −" (right, + at the top, the marks
+        outside the loop).
+
+    Examples
+    --------
+    >>> ax = rc_circuit()
+    >>> sorted(t.get_text() for t in ax.texts if t.get_text().startswith("$"))
+    ['$C$', '$R$', '$v_C$', '$v_R$', '$v_{in}$']
+    """
+    import schemdraw.elements as elm
+
+    return _source_loop(ax, (4.2, 2.6), title, [
+        elm.Resistor().right().label("$R$").label(("+", "$v_R$", "−"), loc="bot"),
+        elm.Capacitor().down().label(("+", "$v_C$", "−"), loc="bot").label("$C$"),
+        elm.Line().left()])
+
+
+def rl_circuit(ax=None, *, title="Series RL circuit, output $v_R$"):
+    """The series RL circuit of notebook 01: the source $v_{in}$, $L$ along the top and
+    $R$ down the right side, with the voltages $v_L$ and $v_R$ (the output) marked.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; a new 4.2 x 2.6 in figure when None.
+    title : str
+        Title of the axes ("" for none).
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes, with the labels $v_{in}$ (left), $L$ and "+ $v_L$ −" (top, + on the
+        source's side) and $R$ and "+ $v_R$ −" (right, + at the top, the marks
+        outside the loop).
+
+    Examples
+    --------
+    >>> ax = rl_circuit()
+    >>> sorted(t.get_text() for t in ax.texts if t.get_text().startswith("$"))
+    ['$L$', '$R$', '$v_L$', '$v_R$', '$v_{in}$']
+    """
+    import schemdraw.elements as elm
+
+    return _source_loop(ax, (4.2, 2.6), title, [
+        elm.Inductor().right().label("$L$").label(("+", "$v_L$", "−"), loc="bot"),
+        elm.Resistor().down().label(("+", "$v_R$", "−"), loc="bot").label("$R$"),
+        elm.Line().left()])
+
+
+def series_rlc(ax=None, *, title="Series RLC circuit, output $v_C$"):
+    """The series RLC circuit of notebook 02: the source $v_{in}$, $R$ along the top,
+    $L$ down the right side and $C$ back along the bottom, its voltage $v_C$ (the
+    output) marked.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; a new 4.4 x 3 in figure when None.
+    title : str
+        Title of the axes ("" for none).
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes, with the labels $v_{in}$ (left), $R$ (top), $L$ (right), and $C$
+        below and "+ $v_C$ −" above the capacitor on the bottom side (+ on the
+        inductor's side, the marks inside the loop).
+
+    Examples
+    --------
+    >>> ax = series_rlc()
+    >>> sorted(t.get_text() for t in ax.texts if t.get_text().startswith("$"))
+    ['$C$', '$L$', '$R$', '$v_C$', '$v_{in}$']
+    """
+    import schemdraw.elements as elm
+
+    return _source_loop(ax, (4.4, 3.0), title, [
+        elm.Resistor().right().label("$R$"),
+        elm.Inductor().down().label("$L$"),
+        elm.Capacitor().left().label("$C$", loc="bot").label(("+", "$v_C$", "−"))])

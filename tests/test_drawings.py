@@ -206,3 +206,69 @@ def test_inverting_stage_puts_each_element_where_it_is_asked():
 def test_inverting_stage_rejects_an_unknown_element():
     with pytest.raises(ValueError, match="element kind must be one of"):
         drawings.inverting_stage("x", [("memristor", "$M$")], [("resistor", "$R$")])
+
+
+
+def polarity(ax, label):
+    """Positions of the "+" and the "−" nearest the voltage label ``label``."""
+    (x, y), = [t.get_position() for t in ax.texts if t.get_text() == label]
+
+    def nearest(sign):
+        return min((t.get_position() for t in ax.texts if t.get_text() == sign),
+                   key=lambda p: (p[0] - x) ** 2 + (p[1] - y) ** 2)
+
+    return nearest("+"), nearest("−")
+
+
+def test_rc_circuit_marks_v_r_along_r_and_the_output_v_c_across_c():
+    ax = drawings.rc_circuit()
+    labels = {t.get_text(): t.get_position() for t in ax.texts}
+    assert {"$v_{in}$", "$R$", "$v_R$", "$C$", "$v_C$"} <= set(labels)
+    (source,) = [p for p in ax.patches if isinstance(p, Circle)]    # one voltage source
+    assert labels["$v_{in}$"][0] < source.center[0] < labels["$R$"][0]
+    # R along the top, C down the right side with v_C outside the loop
+    assert labels["$R$"][1] > labels["$C$"][1]
+    assert labels["$R$"][0] < labels["$C$"][0] < labels["$v_C$"][0]
+    assert texts(ax).count("+") == texts(ax).count("−") == 2        # v_R and v_C only
+    plus, minus = polarity(ax, "$v_C$")
+    assert plus[1] > labels["$v_C$"][1] > minus[1]                  # + at the top
+    plus, minus = polarity(ax, "$v_R$")
+    assert plus[0] < labels["$v_R$"][0] < minus[0]                  # + on the source's side
+    assert ax.get_title() == "Series RC circuit, output $v_C$"
+
+
+def test_rl_circuit_marks_v_l_along_l_and_the_output_v_r_across_r():
+    ax = drawings.rl_circuit()
+    labels = {t.get_text(): t.get_position() for t in ax.texts}
+    assert {"$v_{in}$", "$L$", "$v_L$", "$R$", "$v_R$"} <= set(labels)
+    assert sum(isinstance(p, Circle) for p in ax.patches) == 1
+    assert labels["$L$"][1] > labels["$R$"][1]                      # L on top, R on the right
+    assert labels["$L$"][0] < labels["$R$"][0] < labels["$v_R$"][0]
+    assert texts(ax).count("+") == texts(ax).count("−") == 2
+    plus, minus = polarity(ax, "$v_R$")
+    assert plus[1] > labels["$v_R$"][1] > minus[1]
+    plus, minus = polarity(ax, "$v_L$")
+    assert plus[0] < labels["$v_L$"][0] < minus[0]
+    assert ax.get_title() == "Series RL circuit, output $v_R$"
+
+
+def test_series_rlc_goes_r_l_c_round_the_loop_and_marks_the_output_v_c():
+    ax = drawings.series_rlc()
+    labels = {t.get_text(): t.get_position() for t in ax.texts}
+    assert {"$v_{in}$", "$R$", "$L$", "$C$", "$v_C$"} <= set(labels)
+    assert sum(isinstance(p, Circle) for p in ax.patches) == 1
+    # clockwise from the source: R on top, L on the right, C along the bottom
+    assert labels["$R$"][1] > labels["$L$"][1] > labels["$C$"][1]
+    assert labels["$L$"][0] > labels["$R$"][0]
+    assert labels["$C$"][1] < labels["$v_C$"][1] < labels["$L$"][1]
+    assert texts(ax).count("+") == texts(ax).count("−") == 1        # only the output
+    plus, minus = polarity(ax, "$v_C$")
+    assert minus[0] < labels["$v_C$"][0] < plus[0]                  # + on the inductor's side
+    assert ax.get_title() == "Series RLC circuit, output $v_C$"
+
+
+@pytest.mark.parametrize("name", ["rc_circuit", "rl_circuit", "series_rlc"])
+def test_circuit_drawings_draw_into_a_given_axes_with_the_given_title(name):
+    _, ax = plt.subplots()
+    assert getattr(drawings, name)(ax, title="") is ax
+    assert ax.get_title() == "" and ax.texts
