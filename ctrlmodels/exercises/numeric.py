@@ -40,6 +40,22 @@ def _given_text(answer, x: float, unit: str) -> str | None:
     return f"{text} (= {_fmt(x)} {unit})".replace(" )", ")")
 
 
+def _angle_slip(too_large: bool, asked_in_degrees: bool, unit: str) -> str:
+    """The slip behind an angle off by 180/π (``too_large``) or π/180, worded by the unit
+    the answer is asked in (degrees or radians)."""
+    if too_large and asked_in_degrees:
+        return ("off by a factor 180/π: converted to degrees twice? An angle in radians "
+                f"times 180/π is already in degrees, the unit asked ({unit}).")
+    if too_large:
+        return (f"off by a factor 180/π: that is the angle in degrees, but the answer is "
+                f"asked in {unit}.")
+    if asked_in_degrees:
+        return (f"off by a factor π/180: that is the angle in radians, but the answer is "
+                f"asked in {unit}.")
+    return ("off by a factor π/180: converted to radians twice? An angle in degrees "
+            f"times π/180 is already in radians, the unit asked ({unit}).")
+
+
 @dataclasses.dataclass(frozen=True, init=False)
 class Numeric:
     """A numeric answer in ``unit``, accepted within a relative tolerance.
@@ -278,12 +294,8 @@ but the answer is asked in ms.
                 return (f"off by a factor 2π: that looks like ω in rad/s, but the answer is "
                         f"asked in {unit}: f = ω/(2π).")
             return "off by a factor 2π: rad/s against Hz, or a period T = 2π/ω?"
-        if angle_like and near(DEGREES_PER_RADIAN):
-            return (f"off by a factor 180/π: that is the angle in degrees, but the answer is "
-                    f"asked in {unit}.")
-        if angle_like and near(1 / DEGREES_PER_RADIAN):
-            return (f"off by a factor π/180: that is the angle in radians, but the answer is "
-                    f"asked in {unit}.")
+        if angle_like and (near(DEGREES_PER_RADIAN) or near(1 / DEGREES_PER_RADIAN)):
+            return _angle_slip(near(DEGREES_PER_RADIAN), _units.has_degree(target), unit)
         if abs(x * e - 1) <= self.rtol and not near(1):
             return "the reciprocal of the expected value (1/x): did you invert it?"
         k = round(math.log10(ratio))
