@@ -345,6 +345,24 @@ def test_wrong_answer_carries_the_hint_and_points_scale():
     assert wrong.points == 0 and wrong.max_points == 2 and "τ = RC." in wrong.message
 
 
+@pytest.mark.parametrize("blank", [..., None])
+def test_no_answer_yet_gets_no_hint(blank):
+    ex = Exercise("tau", "τ?", Numeric(1.0, "ms"), hint="τ = RC.")
+    feedback = ex.check(blank)
+    assert not feedback and "No answer given yet" in feedback.message
+    assert "τ = RC." not in feedback.message and "Hint" not in feedback.message
+    assert "τ = RC." in ex.check("2 ms").message                  # a wrong answer has it
+    assert "τ = RC." not in ex.check("1 ms").message              # a right one does not
+
+
+@pytest.mark.parametrize(("set_key", "key"), EXERCISES)
+def test_the_notebook_placeholder_gets_no_hint(set_key, key):
+    ex = exercise(set_key, key)
+    assert ex.hint                                                # every exercise has one
+    assert ex.hint not in ex.check(...).message                   # the notebook's `answer = ...`
+    assert ex.hint in ex.check(GARBAGE[7]).message                # "banana": an attempt
+
+
 def test_feedback_renders_and_is_truthy():
     right, wrong = exercise("12-self-check", "tau").check("1 ms"), exercise(
         "12-self-check", "tau").check("2 ms")

@@ -364,6 +364,18 @@ def test_voice_coil_laws_written_by_the_student_are_derived_and_compared():
     assert ex.check(lambda: coil_laws(**VOICE_COIL_LAWS))             # a laws() not called
 
 
+def test_voice_coil_hint_points_at_the_balances_without_writing_them():
+    ex = exercise_set("09-modeling-procedure")["coil_laws"]
+    assert "Kirchhoff's voltage law" in ex.hint and "Newton" in ex.hint
+    assert "=" not in ex.hint and "$" not in ex.hint      # no equation, no formula
+    for term in ("di/dt", "dv/dt", "R i", "K_f i", "K_f v", "k x"):
+        assert term not in ex.hint
+    assert ex.hint not in ex.check(coil_laws("...", "...")).message   # unfinished: no hint
+    no_emf = ex.check(coil_laws("sympy.Eq(v_in, R * i + L * i.diff())",
+                                VOICE_COIL_LAWS["newton"]))
+    assert ex.hint in no_emf.message                                  # a wrong attempt: hint
+
+
 def test_laws_without_the_asked_signals_are_told_so():
     check = exercise_set("09-modeling-procedure")["coil_laws"].checker
     rc = Laws((Signal("u", "V", "input"), Signal("y", "V", "output")), (),

@@ -178,7 +178,9 @@ class Exercise:
     points : float
         Points the exercise is worth [points], > 0.
     hint : str
-        A hint shown on request and after a wrong answer, markdown [-].
+        A hint shown on request (under *Hint* in the exercise's display, and by
+        ``solution()`` before an attempt) and with the feedback on a wrong answer, never
+        with the reply to no answer yet; markdown [-].
     solution : str
         A worked solution, markdown [-]; ``exercise.solution()`` shows it once an
         answer has been checked (before that it asks for an attempt first).
@@ -250,17 +252,20 @@ class Exercise:
         Returns
         -------
         Feedback
-            Points out of ``self.points`` [points]; a wrong answer carries the hint.
+            Points out of ``self.points`` [points]; a wrong answer carries the hint, the
+            reply to no answer yet (None, ``...``) does not.
         """
         blank = getattr(self.checker, "is_blank", _is_blank)
+        attempted = False
         try:
-            if not blank(answer):
+            attempted = not blank(answer)
+            if attempted:
                 object.__setattr__(self, "_attempted", True)
             feedback = self.checker.check(answer)
         except Exception as exc:       # a check must never take a notebook down
             feedback = Feedback.wrong(f"Could not check this answer ({type(exc).__name__}).")
         feedback = feedback.scaled(self.points)
-        if not feedback.correct and self.hint:
+        if attempted and not feedback.correct and self.hint:
             feedback = Feedback(False, f"{feedback.message} *Hint:* {self.hint}",
                                 feedback.points, feedback.max_points)
         return feedback

@@ -220,8 +220,9 @@ def modeling_procedure() -> ExerciseSet:
             ElementLaws(coil_x, coil_symbols, "v_in", "x", alternatives={
                 "the model without the back-EMF": coil_no_emf,
                 "V/V_in, the cone's velocity instead of its position": coil_v}),
-            hint="Two balances: KVL around the coil, $v_{in} = R i + L\\,di/dt + K_f v$, and "
-                 "Newton for the cone, $m\\,dv/dt = K_f i - k x$.",
+            hint="One balance per energy domain: Kirchhoff's voltage law around the coil's "
+                 "loop, and Newton's second law for the cone. The prompt's element laws give "
+                 "each term; `K_f` couples the two, once as a force and once as a voltage.",
             solution=(
                 "One balance per energy domain: KVL around the coil and Newton for the cone; "
                 "the element laws $e_b = K_f v$, $f = K_f i$, $f_k = k x$ and $v = dx/dt$ go "
