@@ -345,64 +345,6 @@ class ParallelRLC(SecondOrder, LumpedModel):
 # --------------------------------------------------------------------------- op-amp stages
 
 
-@dataclasses.dataclass(frozen=True)
-class InvertingStage:
-    """Ideal inverting op-amp stage.
-
-    With the golden rules (no input current, virtual ground at the inverting
-    input) its transfer function is V_out(s)/V_in(s) = -Z_f(s)/Z_in(s).
-
-    Parameters
-    ----------
-    Z_in : Impedance
-        Input impedance, from the source to the inverting input [Ω].
-    Z_f : Impedance
-        Feedback impedance, from the output to the inverting input [Ω].
-
-    Examples
-    --------
-    >>> stage = InvertingStage(Impedance.resistor(10e3), Impedance.capacitor(1e-6))
-    >>> stage.tf().num[0][0], stage.tf().den[0][0]
-    (array([-100.]), array([1., 0.]))
-    """
-
-    Z_in: Impedance
-    Z_f: Impedance
-
-    def derive(self, title: str = "Ideal inverting op-amp stage") -> Derivation:
-        """The derivation from the golden rules and KCL at the inverting input."""
-        V_in, V_out, V_minus, I_in, I_f, I_minus = (laplace_signal(n) for n in (
-            "v_in", "v_out", "v_minus", "i_in", "i_f", "i_minus"))
-        Zi, Zf = sympy.Function("Z_in")(s), sympy.Function("Z_f")(s)
-        rules = (sympy.Eq(I_minus, 0), sympy.Eq(V_minus, 0))
-        ohm = (sympy.Eq(I_in, (V_in - V_minus) / Zi), sympy.Eq(I_f, (V_minus - V_out) / Zf))
-        kcl = (sympy.Eq(I_in, I_f + I_minus),)
-        general = sympy.solve(rules + ohm + kcl, [V_out, V_minus, I_in, I_f, I_minus],
-                              dict=True)[0][V_out] / V_in
-        result = sympy.cancel(general.subs({Zi: self.Z_in.expr, Zf: self.Z_f.expr}))
-        steps = (
-            Step("Golden rules of the ideal op-amp with negative feedback", rules,
-                 "No current enters the inputs; the inverting input sits at the grounded "
-                 "non-inverting input's potential."),
-            Step("Element laws (generalized Ohm's law)", ohm),
-            Step("Kirchhoff's current law at the inverting input", kcl),
-            Step("Solve, then insert the impedances",
-                 (sympy.Eq(V_out / V_in, general, evaluate=False),
-                  sympy.Eq(sympy.Function("Z_in")(s), self.Z_in.expr, evaluate=False),
-                  sympy.Eq(sympy.Function("Z_f")(s), self.Z_f.expr, evaluate=False),
-                  sympy.Eq(sympy.Function("G")(s), result, evaluate=False))),
-        )
-        return Derivation(title, steps, result)
-
-    def tf_symbolic(self):
-        """-Z_f/Z_in as a sympy expression in s."""
-        return sympy.cancel(-self.Z_f.expr / self.Z_in.expr)
-
-    def tf(self) -> control.TransferFunction:
-        """V_out(s)/V_in(s) as a python-control transfer function (numeric impedances)."""
-        return _numeric_tf(self.tf_symbolic(), "v_in", "v_out", "InvertingStage")
-
-
 class _OneInputOneOutput(LinearResponses):
     """``tf``, ``coefficients``, ``dc_gain``, ``poles`` and ``step_response`` with the
     signatures of :class:`~ctrlmodels.lumped.LumpedModel`'s, for a circuit with one input
@@ -441,6 +383,115 @@ class _OneInputOneOutput(LinearResponses):
         """Numerator and monic denominator of ``tf()``, highest power first."""
         G = self.tf(output, input)
         return np.asarray(G.num[0][0], dtype=float), np.asarray(G.den[0][0], dtype=float)
+
+
+
+@dataclasses.dataclass(frozen=True)
+class InvertingStage(_OneInputOneOutput):
+    """Ideal inverting op-amp stage.
+
+    With the golden rules (no input current, virtual ground at the inverting
+    input) its transfer function is V_out(s)/V_in(s) = -Z_f(s)/Z_in(s).
+
+    The impedances may be numeric or symbolic.  ``tf_symbolic()`` and
+    ``derive()`` take either; ``tf()``, ``coefficients()``, ``dc_gain()``,
+    ``poles()`` and ``step_response()`` (those of the named op-amp circuits and
+    the lumped models) need numbers: each impedance a rational function of s
+    with real coefficients, as every network of resistors, inductors and
+    capacitors (``+``, ``|``) is.
+
+    Parameters
+    ----------
+    Z_in : Impedance
+        Input impedance, from the source to the inverting input [Ω], not zero.
+    Z_f : Impedance
+        Feedback impedance, from the output to the inverting input [Ω].
+
+    Raises
+    ------
+    TypeError
+        At construction, if Z_in or Z_f is not an :class:`Impedance`; from the
+        numeric methods, if one holds symbols other than s.
+    ValueError
+        At construction, if Z_in is zero; from the numeric methods, if an
+        impedance is not a rational function of s with real coefficients (an
+        undefined ``Z(s)``, ``sqrt(s)``, a delay); from ``step_response()``, if
+        the stage is improper (its step response holds an impulse).
+
+    Examples
+    --------
+    >>> stage = InvertingStage(Impedance.resistor(10e3), Impedance.capacitor(1e-6))
+    >>> stage.tf().num[0][0], stage.tf().den[0][0]
+    (array([-100.]), array([1., 0.]))
+    >>> lowpass = InvertingStage(Impedance.resistor(1e3),
+    ...                          Impedance.resistor(10e3) | Impedance.capacitor(1e-6))
+    >>> round(lowpass.dc_gain(), 9), lowpass.poles().round(6)
+    (-10.0, array([-100.]))
+    """
+
+    Z_in: Impedance
+    Z_f: Impedance
+
+    def __post_init__(self):
+        for name in ("Z_in", "Z_f"):
+            value = getattr(self, name)
+            if not isinstance(value, Impedance):
+                raise TypeError(f"{name} must be an Impedance (e.g. Impedance.resistor(10e3), "
+                                f"Impedance.capacitor(1e-6), combined with + and |), "
+                                f"got {type(value).__name__} {value!r}")
+        if sympy.sympify(self.Z_in.expr).is_zero:
+            raise ValueError("Z_in must not be zero [Ω] (a short from the source to the "
+                             f"virtual ground), got {self.Z_in.expr}")
+
+    def derive(self, title: str = "Ideal inverting op-amp stage") -> Derivation:
+        """The derivation from the golden rules and KCL at the inverting input."""
+        V_in, V_out, V_minus, I_in, I_f, I_minus = (laplace_signal(n) for n in (
+            "v_in", "v_out", "v_minus", "i_in", "i_f", "i_minus"))
+        Zi, Zf = sympy.Function("Z_in")(s), sympy.Function("Z_f")(s)
+        rules = (sympy.Eq(I_minus, 0), sympy.Eq(V_minus, 0))
+        ohm = (sympy.Eq(I_in, (V_in - V_minus) / Zi), sympy.Eq(I_f, (V_minus - V_out) / Zf))
+        kcl = (sympy.Eq(I_in, I_f + I_minus),)
+        general = sympy.solve(rules + ohm + kcl, [V_out, V_minus, I_in, I_f, I_minus],
+                              dict=True)[0][V_out] / V_in
+        result = sympy.cancel(general.subs({Zi: self.Z_in.expr, Zf: self.Z_f.expr}))
+        steps = (
+            Step("Golden rules of the ideal op-amp with negative feedback", rules,
+                 "No current enters the inputs; the inverting input sits at the grounded "
+                 "non-inverting input's potential."),
+            Step("Element laws (generalized Ohm's law)", ohm),
+            Step("Kirchhoff's current law at the inverting input", kcl),
+            Step("Solve, then insert the impedances",
+                 (sympy.Eq(V_out / V_in, general, evaluate=False),
+                  sympy.Eq(sympy.Function("Z_in")(s), self.Z_in.expr, evaluate=False),
+                  sympy.Eq(sympy.Function("Z_f")(s), self.Z_f.expr, evaluate=False),
+                  sympy.Eq(sympy.Function("G")(s), result, evaluate=False))),
+        )
+        return Derivation(title, steps, result)
+
+    def tf_symbolic(self):
+        """-Z_f/Z_in as a sympy expression in s."""
+        return sympy.cancel(-self.Z_f.expr / self.Z_in.expr)
+
+    def _transfer_function(self) -> control.TransferFunction:
+        for name in ("Z_in", "Z_f"):
+            _check_numeric_impedance(name, getattr(self, name).expr)
+        return _numeric_tf(self.tf_symbolic(), "v_in", "v_out", "InvertingStage")
+
+
+def _check_numeric_impedance(name: str, expr) -> None:
+    """Raise unless ``expr`` is a rational function of s with real numeric coefficients."""
+    expr = sympy.sympify(expr)
+    symbols = expr.free_symbols - {s}
+    if symbols:
+        raise TypeError(f"{name} has symbolic parameters {', '.join(sorted(map(str, symbols)))}; "
+                        "give numbers (e.g. Impedance.resistor(10e3)) for tf(), dc_gain(), "
+                        "poles() and step_response(), or use tf_symbolic() and derive()")
+    num, den = sympy.fraction(sympy.cancel(expr))
+    if not (expr.is_rational_function(s)
+            and all(c.is_real for part in (num, den) for c in sympy.Poly(part, s).all_coeffs())):
+        raise ValueError(f"{name} must be a rational function of s with real coefficients "
+                         "(a network of resistors, inductors and capacitors) for a numeric "
+                         f"transfer function, got {expr}")
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True, slots=True)

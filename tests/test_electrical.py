@@ -14,6 +14,7 @@ import control
 import numpy as np
 import pint
 import pytest
+import sympy
 from scipy.integrate import solve_ivp
 
 from helpers import affine_response, approx
@@ -30,6 +31,7 @@ from ctrlmodels.electrical import (
     RLCircuit,
     SeriesRLC,
 )
+from ctrlmodels.derivation import s as s_symbol
 
 ureg = pint.get_application_registry()
 
@@ -476,7 +478,6 @@ def test_impedance_tf_of_a_capacitor_has_a_pole_at_zero():
 
 
 def test_symbolic_impedance_cannot_give_a_numeric_tf():
-    import sympy
     with pytest.raises(TypeError, match="symbolic parameters"):
         Impedance.resistor(sympy.Symbol("R", positive=True)).tf()
 
@@ -649,6 +650,131 @@ def test_general_inverting_stage_numeric():
     stage = InvertingStage(Z_in=Z_in, Z_f=Z_f)
     assert_frequency_response(
         stage.tf(), lambda s: -(10e3 / (1 + s * 10e3 * 1e-8)) / (1e3 + 1 / (s * 1e-6)))
+
+
+
+# ---------------------------------------------------------------- the general stage answers like
+# the named circuits: dc_gain(), poles(), step_response()
+
+def test_inverting_stage_shares_the_lumped_models_methods():
+    for name in ("dc_gain", "poles", "step_response"):
+        assert getattr(InvertingStage, name) is getattr(RCCircuit, name), name
+
+
+def lowpass_stage():
+    # Z_in = R1 = 10 kΩ, Z_f = R2 ∥ C with R2 = 47 kΩ, C = 100 nF
+    return InvertingStage(Z_in=Impedance.resistor(10e3),
+                          Z_f=Impedance.resistor(47e3) | Impedance.capacitor(100e-9))
+
+
+def test_inverting_stage_pole_and_dc_gain_by_hand():
+    # G = -(R2/R1)/(R2 C s + 1): pole -1/(R2 C) = -1/(47e3 · 100e-9 s) = -1/4.7 ms,
+    # DC gain -R2/R1 = -47/10
+    stage = lowpass_stage()
+    np.testing.assert_allclose(stage.poles(), [-212.76595744680850], rtol=1e-12)
+    assert stage.dc_gain() == approx(-4.7, 1e-12)
+    assert stage.dc_gain("v_out", "v_in") == stage.dc_gain()
+
+
+def test_inverting_stage_step_response_is_the_integrated_kcl():
+    # KCL at the virtual ground: v_in/R1 + v_out/R2 + C dv_out/dt = 0, v_in = 1 V
+    R1, R2, C = 10e3, 47e3, 100e-9
+    timepts = np.linspace(0, 6 * R2 * C, 301)
+    response = lowpass_stage().step_response(timepts)
+    assert isinstance(response, control.TimeResponseData)
+    assert response.output_labels == ["v_out"]
+    expected = opamp_ode(lambda t, x: [-(1.0 / R1 + x[0] / R2) / C], lambda y: y[0], timepts)
+    assert np.max(np.abs(response.outputs - expected)) < 1e-8 * R2 / R1
+    closed = -(R2 / R1) * -np.expm1(-timepts / (R2 * C))
+    assert np.max(np.abs(response.outputs - closed)) < 1e-9 * R2 / R1
+
+
+def test_band_pass_stage_poles_dc_gain_and_step_response():
+    # Z_in = R1 + 1/(C1 s), Z_f = R2 ∥ C2: G = -R2 C1 s/((R1 C1 s + 1)(R2 C2 s + 1)),
+    # poles -1/(R1 C1) = -1000 and -1/(R2 C2) = -10 000 rad/s, no DC gain
+    R1, C1, R2, C2 = 1e3, 1e-6, 10e3, 10e-9
+    stage = InvertingStage(Z_in=Impedance.resistor(R1) + Impedance.capacitor(C1),
+                           Z_f=Impedance.resistor(R2) | Impedance.capacitor(C2))
+    poles = stage.poles()
+    assert [p.real for p in poles] == [approx(-1000.0, 1e-12), approx(-10000.0, 1e-12)]
+    assert not np.any(poles.imag)
+    assert stage.dc_gain() == 0.0
+    # states v_C1 and v_out; the input branch carries i = (v_in - v_C1)/R1 = C1 dv_C1/dt,
+    # the feedback branch the same i = -(v_out/R2 + C2 dv_out/dt)
+    def rhs(t, x):
+        i = (1.0 - x[0]) / R1
+        return [i / C1, -(i + x[1] / R2) / C2]
+
+    timepts = np.linspace(0, 8 * R1 * C1, 801)
+    expected = opamp_ode(rhs, lambda y: y[1], timepts, n_states=2)
+    response = stage.step_response(timepts)
+    assert np.max(np.abs(response.outputs - expected)) < 1e-7 * R2 / R1
+
+
+def test_integrating_stage_dc_gain_runs_off_and_pole_is_at_zero():
+    # Z_in = R, Z_f = 1/(Cs): G = -1/(RCs)
+    stage = InvertingStage(Impedance.resistor(100e3), Impedance.capacitor(1e-6))
+    assert stage.dc_gain() == -math.inf
+    np.testing.assert_allclose(stage.poles(), [0.0], atol=1e-12)
+
+
+def test_improper_stage_has_no_poles_and_refuses_a_step_response():
+    # Z_in = 1/(Cs), Z_f = sL: G = -LC s², no poles, zero DC gain, an impulse in its step
+    stage = InvertingStage(Impedance.capacitor(1e-6), Impedance.inductor(0.1))
+    assert stage.poles().size == 0
+    assert stage.dc_gain() == 0.0
+    with pytest.raises(ValueError, match="InvertingStage: the transfer function is improper"):
+        stage.step_response()
+
+
+def test_inverting_stage_checks_its_signals_like_a_lumped_model():
+    with pytest.raises(ValueError, match="input must be v_in, got 'e'"):
+        lowpass_stage().dc_gain(input="e")
+    with pytest.raises(ValueError, match="output must be v_out, got 'i'"):
+        lowpass_stage().step_response(output="i")
+
+
+R_SYMBOL, C_SYMBOL = sympy.symbols("R C_f", positive=True)
+NOT_NUMERIC = [
+    (InvertingStage(Impedance.resistor(R_SYMBOL), Impedance.resistor(1e3)),
+     TypeError, "Z_in has symbolic parameters R; give numbers"),
+    (InvertingStage(Impedance.resistor(1e3), Impedance.capacitor(C_SYMBOL)),
+     TypeError, "Z_f has symbolic parameters C_f; give numbers"),
+    (InvertingStage(Impedance.resistor(1e3), Impedance(sympy.Function("Z")(s_symbol))),
+     ValueError, "Z_f must be a rational function of s with real coefficients"),
+    (InvertingStage(Impedance(sympy.sqrt(s_symbol)), Impedance.resistor(1e3)),
+     ValueError, "Z_in must be a rational function of s"),
+    (InvertingStage(Impedance.resistor(1e3), Impedance(sympy.exp(-s_symbol))),
+     ValueError, "Z_f must be a rational function of s"),
+    (InvertingStage(Impedance.resistor(1e3), Impedance(sympy.I * s_symbol)),
+     ValueError, "Z_f must be a rational function of s with real coefficients"),
+]
+
+
+@pytest.mark.parametrize("method", ["tf", "coefficients", "dc_gain", "poles", "step_response"])
+@pytest.mark.parametrize(("stage", "error", "message"), NOT_NUMERIC,
+                         ids=["symbolic-Z_in", "symbolic-Z_f", "undefined", "sqrt", "delay",
+                              "complex"])
+def test_numeric_methods_name_the_impedance_they_cannot_use(stage, error, message, method):
+    with pytest.raises(error, match=message):
+        getattr(stage, method)()
+
+
+def test_symbolic_stage_still_derives():
+    stage = InvertingStage(Impedance.resistor(R_SYMBOL), Impedance.capacitor(C_SYMBOL))
+    expected = -1 / (R_SYMBOL * C_SYMBOL * s_symbol)
+    assert sympy.simplify(stage.tf_symbolic() - expected) == 0
+    assert sympy.simplify(stage.derive().result - expected) == 0
+
+
+@pytest.mark.parametrize(("Z_in", "Z_f", "error", "message"), [
+    (10e3, Impedance.resistor(1e3), TypeError, "Z_in must be an Impedance .* got float"),
+    (Impedance.resistor(1e3), "R", TypeError, "Z_f must be an Impedance .* got str"),
+    (Impedance(0), Impedance.resistor(1e3), ValueError, r"Z_in must not be zero \[Ω\]"),
+])
+def test_inverting_stage_rejects_what_is_not_an_impedance(Z_in, Z_f, error, message):
+    with pytest.raises(error, match=message):
+        InvertingStage(Z_in, Z_f)
 
 
 PID_PARTS = dict(R_p_in=10e3, R_p_f=20e3, R_i=100e3, C_i=2e-6, R_d=47e3, C_d=1e-6, R_ds=1e3)
