@@ -125,6 +125,8 @@ def readable_by_others(path: Path) -> bool:
 class Sandbox:
     """Where and as whom submissions run; one per grading run.
 
+    The ``bwrap`` on the grader's ``PATH`` is the one probed and run.
+
     Parameters
     ----------
     jobs : int
@@ -139,6 +141,8 @@ class Sandbox:
         If no setup asked for can run the interpreter with nbclient and ipykernel.
     """
 
+    bwrap_path = "bwrap"   # the absolute path of the bwrap found, once found
+
     def __init__(self, jobs: int, use_bwrap: bool | None = None):
         self.isolated = os.geteuid() == 0
         self._locks = []
@@ -147,6 +151,9 @@ class Sandbox:
             self.slots.put(uid)
         self.base = Path(tempfile.mkdtemp(prefix="ctrlmodels-grade-"))
         self.base.chmod(0o711)   # the users may enter their own homes, not list them
+        # the bwrap found here is the one probed and run (the runs' PATH is not the grader's)
+        self.bwrap_path = shutil.which("bwrap") or "bwrap"
+        self._probe_error = ""
         if use_bwrap and not shutil.which("bwrap"):
             self.close()
             raise SandboxError("bubblewrap (bwrap) is not installed; " + INSTALL_BWRAP)
@@ -158,9 +165,11 @@ class Sandbox:
                     return
         self.close()
         if use_bwrap:
+            said = f": {self._probe_error}" if self._probe_error else ""
             raise SandboxError(
-                "bubblewrap is installed but cannot run a submission here (user namespaces "
-                "disabled, or a python the sandbox user cannot read); " + INSTALL_BWRAP)
+                f"bubblewrap ({self.bwrap_path}) is installed but cannot run a submission "
+                f"here (user namespaces disabled, a broken bwrap, or a python the sandbox user "
+                f"cannot read){said}; " + INSTALL_BWRAP)
         raise SandboxError(
             f"the unprivileged user cannot run {sys.executable} with nbclient and ipykernel "
             "(is it under a directory of mode 700, such as /root?), nor a system python of "
@@ -213,8 +222,13 @@ class Sandbox:
                 [*self._wrap(home), self.python, "-I", "-c", code, *self.sites],
                 cwd=home, env=self._env(home), capture_output=True, timeout=120,
                 **self._user(uid))
+            if result.returncode != 0 and self.bwrap:
+                said = result.stderr.decode("utf-8", "replace").strip().splitlines()[-1:]
+                self._probe_error = (said[0][:200] if said else
+                                     f"{self.bwrap_path} exited with status {result.returncode}")
             return result.returncode == 0
-        except (OSError, subprocess.SubprocessError):
+        except (OSError, subprocess.SubprocessError) as exc:
+            self._probe_error = f"{type(exc).__name__}: {exc}"[:200]
             return False
         finally:
             shutil.rmtree(home, ignore_errors=True)
@@ -256,7 +270,7 @@ class Sandbox:
         """The bubblewrap command line that runs a program with only ``home`` writable."""
         if not self.bwrap:
             return []
-        args = ["bwrap", "--unshare-all", "--die-with-parent", "--new-session",
+        args = [self.bwrap_path, "--unshare-all", "--die-with-parent", "--new-session",
                 "--hostname", "submission", "--proc", "/proc", "--dev", "/dev",
                 "--tmpfs", "/dev/shm", "--tmpfs", "/tmp", "--tmpfs", "/var/tmp"]
         for top in ("/usr", "/bin", "/sbin", "/lib", "/lib32", "/lib64",

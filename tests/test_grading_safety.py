@@ -252,6 +252,47 @@ def test_grade_refuses_to_run_without_bubblewrap(tmp_path, capsys, monkeypatch):
     assert not (tmp_path / "g.csv").exists()
 
 
+@pytest.fixture
+def fake_bwrap():
+    """A folder with a bwrap that is installed but does not work (as where user namespaces
+    are off), where the submissions' user ids may run it."""
+    import shutil
+    import tempfile
+    folder = Path(tempfile.mkdtemp(prefix="fake-bwrap-"))
+    folder.chmod(0o755)
+    bwrap = folder / "bwrap"
+    bwrap.write_text("#!/bin/sh\necho 'bwrap: No permissions to create new namespace' >&2\n"
+                     "exit 1\n")
+    bwrap.chmod(0o755)
+    yield folder
+    shutil.rmtree(folder)
+
+
+def test_grade_refuses_to_run_with_a_bubblewrap_that_does_not_work(tmp_path, capsys,
+                                                                   monkeypatch, fake_bwrap):
+    monkeypatch.setenv("PATH", str(fake_bwrap))
+    start = time.monotonic()
+    status = grade.main([str(submissions_folder(tmp_path)), "--source", str(SOURCE),
+                         "--out", str(tmp_path / "g.csv")])
+    err = capsys.readouterr().err
+    assert status == 2
+    assert (f"bubblewrap ({fake_bwrap / 'bwrap'}) is installed but cannot run a "
+            "submission here") in err
+    assert "bwrap: No permissions to create new namespace" in err   # what bwrap said
+    assert "--unsafe-no-sandbox" in err
+    assert not (tmp_path / "g.csv").exists()
+    assert time.monotonic() - start < 5   # refused before loading the source
+
+
+@pytest.mark.integration
+def test_unsafe_no_sandbox_runs_without_a_bubblewrap_that_does_not_work(tmp_path, monkeypatch,
+                                                                        fake_bwrap):
+    monkeypatch.setenv("PATH", str(fake_bwrap))
+    with sandbox.Sandbox(1, use_bwrap=None) as box:   # what --unsafe-no-sandbox asks for
+        assert box.bwrap is False
+        assert box._wrap(tmp_path) == []
+
+
 def test_the_ci_script_installs_bubblewrap():
     script = (ROOT / ".ci" / "run").read_text()
     assert "apt-get install -y -qq chromium bubblewrap" in script
