@@ -172,3 +172,28 @@ def test_printed_motor_power_is_v_i_in_and_torque_times_speed_converted():
         expected = motor.power(v, i, w)
         assert shown["electrical"] == pytest.approx(float(expected["electrical"]), rel=1e-15)
         assert shown["converted"] == pytest.approx(float(expected["converted"]), rel=1e-15)
+
+
+def test_a_view_draws_every_move_and_tells_the_kernel_once_the_moves_pause():
+    """``ownWrites``: each move sets the model and draws at once; the kernel hears of the
+    moves in one ``save_changes`` after they pause (not one message per move, which keeps
+    JupyterLab's kernel indicator redrawing); the view's own change events draw nothing
+    twice, a change from Python draws."""
+    seen = library("""
+const log = [];
+const model = { values: {}, listeners: [],
+  set(k, v) { this.values[k] = v; this.listeners.forEach((f) => f()); },
+  save_changes() { log.push(["save", { ...this.values }]); } };
+const { set, redraw } = ownWrites(model, () => log.push(["draw"]), 50);
+model.listeners.push(redraw);
+const wait = (ms) => new Promise((done) => setTimeout(done, ms));
+for (const R of [1, 2, 3]) set({ R });
+await wait(0);                              // timers ordered: this one fires first
+for (const R of [4, 5]) set({ R });
+log.push(["paused?"]);
+await wait(60);                             // after the last move's 50 ms
+log.push(["paused"]);
+redraw();                                   // a change from the kernel
+output(log);
+""", None)
+    assert seen == [["draw"]] * 5 + [["paused?"], ["save", {"R": 5}], ["paused"], ["draw"]]

@@ -12,6 +12,8 @@ A screenshot of each microsim goes to ``test-artifacts/lab-<notebook>.png``.
 from __future__ import annotations
 
 import importlib
+import json
+import time
 
 import pytest
 
@@ -68,6 +70,47 @@ def test_microsim_in_jupyterlab(open_microsim, notebook, monkeypatch):
     checker = importlib.import_module(f"microsims.{MICROSIMS[notebook]}")
     monkeypatch.setattr(checker, "RANDOM_POINTS", LAB_RANDOM_POINTS)
     assert checker.check(page, sim) >= LAB_RANDOM_POINTS
+    check_the_kernel_hears_of_the_moves(page, sim)
+
+
+# what the kernel's live microsims hold: their parameters' values, by name
+KERNEL_VALUES = """\
+import json as _json
+from ipywidgets.widgets.widget import _instances as _widgets
+from ctrlmodels.microsims._browser import Microsim as _Microsim
+print(_json.dumps([w.values() for w in list(_widgets.values()) if isinstance(w, _Microsim)]))
+"""
+# run code in the notebook's kernel; its printed output
+EXECUTE_JS = """async (code) => {
+  const kernel = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
+  let text = "";
+  const future = kernel.requestExecute({ code, store_history: false });
+  future.onIOPub = (msg) => { if (msg.header.msg_type === "stream") text += msg.content.text; };
+  await future.done;
+  return text;
+}"""
+
+
+def check_the_kernel_hears_of_the_moves(page, sim) -> None:
+    """The view draws without the kernel, and tells it its values once the moves pause
+    (one message, not one per move): after a short drag of the first slider to its end,
+    the kernel's microsim holds the value the page shows."""
+    slider = sim.locator('input[type="range"]').first
+    name, top = slider.get_attribute("data-name"), int(slider.get_attribute("max"))
+
+    def in_kernel() -> list[float]:
+        return [v[name] for v in json.loads(page.evaluate(EXECUTE_JS, KERNEL_VALUES))]
+
+    before = in_kernel()
+    for position in range(top - 5, top + 1):
+        slider.evaluate("(el, p) => { el.value = String(p); "
+                        "el.dispatchEvent(new Event('input', { bubbles: true })); }", position)
+    shown = float(sim.evaluate(f"el => el.dataset.{name}"))
+    assert shown not in before, f"{name} = {shown} before the drag: the check proves nothing"
+    deadline = time.monotonic() + 10
+    while shown not in (now := in_kernel()) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert shown in now, f"the kernel's microsim has {name} = {now}, the page shows {shown}"
 
 
 def test_the_driver_fails_naming_what_it_waited_for(lab, browser):

@@ -26,11 +26,20 @@ function ownKeys(root) {
   root.addEventListener("keydown", (event) => event.stopPropagation());
 }
 
-// A view's writes to its model: set(values) sets them, sends them to the kernel (when
-// there is one) and draws once; redraw is for the model's change events, and draws only
-// for a change from elsewhere (Python), not for the view's own move a second time.
-function ownWrites(model, draw) {
-  let own = false;
+// A view's writes to its model: set(values) sets them and draws at once, and sends them
+// to the kernel (when there is one) once the moves pause for `pause` ms, all in one
+// message: a message per move keeps the kernel busy, and JupyterLab's toolbar redraws its
+// busy/idle indicator twice per move (measured: 4 to 8 ms of every move). redraw is for
+// the model's change events, and draws only for a change from elsewhere (Python), not for
+// the view's own move a second time.
+const SYNC_PAUSE = 200;   // [ms]
+
+function ownWrites(model, draw, pause = SYNC_PAUSE) {
+  let own = false, pending = null;
+  const send = () => {
+    pending = null;
+    model.save_changes();
+  };
   return {
     set(values) {
       own = true;
@@ -39,8 +48,9 @@ function ownWrites(model, draw) {
       } finally {
         own = false;
       }
-      model.save_changes();
       draw();
+      clearTimeout(pending);
+      pending = setTimeout(send, pause);
     },
     redraw() { if (!own) draw(); },
   };
