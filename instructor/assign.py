@@ -14,6 +14,7 @@ nothing is written.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import os
 import sys
@@ -25,7 +26,7 @@ import nbformat
 if __package__ in (None, ""):   # run as a script: make ``instructor`` importable
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from instructor.grade import grade_files
+from instructor.grade import grade_files, instructor_reason
 from instructor.sandbox import Limits, SandboxError
 from instructor.source import (Assignment, SourceError, load, solution_version,
                                student_version)
@@ -50,7 +51,8 @@ def verify(assignment: Assignment, student: nbformat.NotebookNode, folder: Path,
                                 "is left outside the solution markers")
         if row.status != "ok":
             problems.append(f"the {row.file.removesuffix('.ipynb')} version: {row.status}: "
-                            f"{row.reason.split('; no answer')[0]}")
+                            + instructor_reason(dataclasses.replace(
+                                row, reason=row.reason.split("; no answer")[0])))
     return problems
 
 

@@ -61,11 +61,15 @@ class Row:
     status : str
         One of :data:`STATUSES` [-].
     reason : str
-        What went wrong, if anything: failing cells, missing answers [-].
+        What went wrong, if anything: failing cells, missing answers [-]; shown
+        to the student (feedback, Gradescope).
     messages : dict of str to str
         The checks' feedback per answer [-].
     seconds : float
         Wall-clock time of its run [s].
+    detail : str
+        For the instructor only (the CSV and the log): the end of the runner's
+        error output of a ``crashed`` run [-].
     """
 
     file: str
@@ -75,6 +79,7 @@ class Row:
     reason: str
     messages: dict
     seconds: float = 0.0
+    detail: str = ""
 
     @property
     def total(self) -> float:
@@ -143,7 +148,18 @@ def score(assignment: Assignment, file: str, run: Run, limits: Limits,
     if missing and status != "invalid":
         problems.append("no answer: " + ", ".join(missing))
     return Row(file, scores, assignment.max_points, status, "; ".join(problems), messages,
-               run.seconds)
+               run.seconds, _detail(run) if status == "crashed" else "")
+
+
+def _detail(run: Run) -> str:
+    """The end of the runner's error output (or its exit status), for the instructor only.
+
+    It can name the grader's paths (a traceback, bubblewrap's own errors, an
+    exception of the grader), so it never goes to a student: not into the
+    feedback, nor into Gradescope's results.
+    """
+    tail = run.stderr.strip().splitlines()[-1:] or [f"exit status {run.returncode}"]
+    return tail[0][:300]
 
 
 def _outcome(run: Run, limits: Limits) -> tuple[str, list[str]]:
@@ -176,9 +192,9 @@ def _outcome(run: Run, limits: Limits) -> tuple[str, list[str]]:
     if "stuck" in kinds:
         return "timeout", [f"{last} ran past {limits.per_cell} s and ignored the interrupt; "
                            "scored on the answers before it", *errors]
-    if "done" not in kinds:
-        tail = run.stderr.strip().splitlines()[-1:] or [f"exit status {run.returncode}"]
-        return "crashed", [f"the run stopped in {last}: {tail[0][:300]}", *errors]
+    if "done" not in kinds:   # what the runner printed is in Row.detail, for the instructor
+        return "crashed", [f"the run stopped in {last} (the grader could not finish running "
+                           "the notebook); scored on the answers before it", *errors]
     return ("error" if errors else "ok"), errors
 
 
@@ -253,8 +269,15 @@ def write_csv(rows: list[Row], names: list[str], out: Path) -> None:
     for row in rows:
         writer.writerow([row.file, f"{row.total:g}", f"{row.max_points:g}",
                          *(f"{row.scores[n]:g}" for n in names), row.status,
-                         _cell(row.reason)])
+                         _cell(instructor_reason(row))])
     write_private(out, text.getvalue().encode("utf-8", "surrogateescape"))
+
+
+def instructor_reason(row: Row) -> str:
+    """The reason as the instructor reads it: with the runner's last words of a crash."""
+    if not row.detail:
+        return row.reason
+    return "; ".join(filter(None, [row.reason, f"the runner's error output ends: {row.detail}"]))
 
 
 def _markdown(text) -> str:
@@ -419,8 +442,9 @@ def add_limit_options(parser: argparse.ArgumentParser) -> None:
 
 
 def _report(row: Row) -> None:
+    reason = instructor_reason(row)
     print(f"{row.file}: {row.total:g}/{row.max_points:g} {row.status} ({row.seconds:.1f} s)"
-          + (f" {row.reason}" if row.reason else ""), file=sys.stderr)
+          + (f" {reason}" if reason else ""), file=sys.stderr)
 
 
 def main(argv: list[str] | None = None) -> int:

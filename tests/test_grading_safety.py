@@ -25,7 +25,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from instructor import checks, grade, sandbox  # noqa: E402
+from instructor import checks, grade, lms, sandbox  # noqa: E402
 
 SOURCE = ROOT / "instructor" / "sources" / "01-circuits-and-mechanics.ipynb"
 NONCE = "ab" * 16
@@ -297,6 +297,46 @@ def test_the_ci_script_installs_bubblewrap():
     script = (ROOT / ".ci" / "run").read_text()
     assert "apt-get install -y -qq chromium bubblewrap" in script
     assert "command -v bwrap" in script
+
+
+# ---------------------------------------------------------------- a crash told to students
+
+# what a runner's error output can hold: the grader's paths (bubblewrap's errors, a traceback
+# of the grader), even a hidden check's text if an instructor's code ever printed it there
+CRASH = ("Traceback (most recent call last):\n  File \"/home/prof/course/instructor/grade.py\""
+         ", line 9\nbwrap: Can't find source path /home/prof/course/instructor/sources/"
+         "01.ipynb: check(\"tau\", Numeric(rc.tau, \"s\"))")
+
+
+def crashed_row():
+    import nbformat
+    from instructor.source import Assignment, Question
+    assignment = Assignment(Path("/home/prof/course/instructor/sources/01.ipynb"),
+                            nbformat.v4.new_notebook(),
+                            (Question("tau", 2.0, "What is tau?", None),))
+    run = sandbox.Run({}, [{"event": "kernel", "pid": 5}, {"event": "cell", "index": 1}],
+                      returncode=1, stderr=CRASH)
+    return grade.score(assignment, "x.ipynb", run, sandbox.Limits(), checker=None), assignment
+
+
+def test_a_crash_tells_students_where_it_stopped_and_nothing_of_the_grader(tmp_path):
+    row, assignment = crashed_row()
+    assert row.status == "crashed"
+    student_sees = [json.loads(lms.gradescope(row, assignment.questions))["output"],
+                    grade.feedback(row, assignment)]
+    for text in student_sees:
+        assert "the run stopped in cell 2 (the grader could not finish running the notebook)" \
+            in text
+        for secret in ("/home/prof", "instructor", "check(", "Numeric", "bwrap", "Traceback"):
+            assert secret not in text, (secret, text)
+    # the instructor's CSV keeps what the runner said last
+    grade.write_csv([row], ["tau"], tmp_path / "g.csv")
+    with open(tmp_path / "g.csv", newline="", encoding="utf-8") as f:
+        read, = csv.DictReader(f)
+    assert read["reason"].startswith("the run stopped in cell 2")
+    assert read["reason"].endswith("the runner's error output ends: bwrap: Can't find source "
+                                   "path /home/prof/course/instructor/sources/01.ipynb: "
+                                   'check("tau", Numeric(rc.tau, "s"))')
 
 
 # ---------------------------------------------------------------- 3: the checks in a child
