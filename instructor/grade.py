@@ -441,6 +441,15 @@ def add_limit_options(parser: argparse.ArgumentParser) -> None:
                              f"(default {CHECK_SECONDS:g})")
 
 
+def canvas_column_warning(column: str) -> str:
+    """What ``--format canvas`` without ``--column`` risks: a new assignment in Canvas."""
+    return (f"WARNING: --format canvas without --column: the grades go in a column named "
+            f"{column!r} (the source's name). Canvas matches an assignment by its column "
+            "header exactly as in Canvas's gradebook export, the title and the assignment id "
+            "in parentheses, e.g. \"HW 1 (12345)\"; any other header makes Canvas create a "
+            "new assignment. Pass --column with the header of your Canvas export.")
+
+
 def _report(row: Row) -> None:
     reason = instructor_reason(row)
     print(f"{row.file}: {row.total:g}/{row.max_points:g} {row.status} ({row.seconds:.1f} s)"
@@ -467,7 +476,9 @@ def main(argv: list[str] | None = None) -> int:
                         help="CSV with a 'file' column (the submission's path in the folder) "
                              "and the students' LMS columns")
     parser.add_argument("--column", default=None,
-                        help="the assignment's column in the LMS (default: the source's name)")
+                        help="the assignment's column in the LMS (default: the source's name); "
+                             "for Canvas its header exactly as in Canvas's gradebook export, "
+                             "e.g. 'HW 1 (12345)'")
     parser.add_argument("--roster-from-names", action="store_true",
                         help="no roster: read the students' ids from the file names of a "
                              "Canvas or Moodle submissions download")
@@ -533,6 +544,8 @@ def main(argv: list[str] | None = None) -> int:
         sandbox.close()
         print(f"grade: {exc}", file=sys.stderr)
         return 2
+    if args.format == "canvas" and not args.column:   # said before the grading, and after
+        print(canvas_column_warning(assignment.path.stem), file=sys.stderr)
     start = time.monotonic()
     with sandbox:
         print(sandbox.describe(), file=sys.stderr)
@@ -553,7 +566,7 @@ def main(argv: list[str] | None = None) -> int:
     elif args.format == "gradescope":
         write_private(args.out, lms.gradescope(rows[0], assignment.questions), 0o644)
     else:
-        data, unlisted = (lms.canvas if args.format == "canvas" else lms.moodle)(
+        data, unlisted, absent = (lms.canvas if args.format == "canvas" else lms.moodle)(
             rows, roster, column)
         write_private(args.out, data)
         where = f"is not in the roster {args.roster}" if args.roster else \
@@ -561,6 +574,11 @@ def main(argv: list[str] | None = None) -> int:
             f"({lms.NAME_PATTERNS[args.format].shape})"
         for file in unlisted:
             print(f"WARNING: {file} {where}; its grade is not in {args.out}", file=sys.stderr)
+        for student in absent:   # an empty cell would erase the grade the LMS has
+            print(f"WARNING: no submission graded for {student}: left out of {args.out}, "
+                  "so the import leaves the grade in the LMS as it is", file=sys.stderr)
+        if args.format == "canvas" and not args.column:
+            print(canvas_column_warning(column), file=sys.stderr)   # again, after the log
     if args.feedback is not None:
         write_feedback(rows, assignment, args.feedback)
     took = time.monotonic() - start

@@ -5,8 +5,11 @@ submissions folder exactly as ``grade`` reports it, and the columns the LMS
 knows the student by (Canvas: ``Student``, ``ID``, ``SIS User ID``, ``SIS Login
 ID``, ``Section``, as in its gradebook export; Moodle: any identifier such as
 ``Email address`` or ``ID number``).  Each output keeps those columns and adds
-one with the points; students with no submission get an empty grade (the LMS
-leaves it as it is), submissions not in the roster are reported, never guessed.
+one with the points (raw points, not scaled to the LMS assignment's maximum).
+Students with no submission are left out of the file, so that the import leaves
+their grade as it is (an empty cell would erase it: Moodle's CSV import sets an
+empty grade to none), and are reported; so are submissions not in the roster,
+never guessed.
 Without a roster, :func:`roster_from_names` reads the students' ids from the file
 names of Canvas's and Moodle's submission downloads.
 """
@@ -21,6 +24,12 @@ import json
 import re
 from pathlib import Path
 
+# Canvas's gradebook importer reads the header by position (instructure/canvas-lms,
+# lib/gradebook_importer.rb: row_has_student_headers? wants "Student" in the first column
+# and "ID" in the second, update_column_count takes "SIS User ID" and "SIS Login ID" from
+# the third and fourth, and header? refuses the file unless the last student column, before
+# the assignments, is "Section"; process_student reads the Canvas user id from row[1]).
+# So all five are always written, in this order, blank where the roster has none.
 CANVAS_COLUMNS = ("Student", "ID", "SIS User ID", "SIS Login ID", "Section")
 CANVAS_IDS = ("ID", "SIS User ID", "SIS Login ID")   # Canvas needs one of these to match
 
@@ -159,11 +168,28 @@ def roster_from_names(files: list[str], lms: str,
     return roster, unmatched
 
 
-def _join(rows, roster: list[dict]) -> tuple[dict, list[str]]:
-    """Total per roster file, and the graded files the roster does not list."""
+def _join(rows, roster: list[dict]) -> tuple[list[tuple[dict, float]], list[str], list[str]]:
+    """The roster rows that have a graded submission with its total, the graded files
+    the roster does not list, and the students of the roster without a submission."""
     totals = {row.file: row.total for row in rows}
     listed = {r["file"] for r in roster}
-    return totals, [f for f in totals if f not in listed]
+    graded = [(r, totals[r["file"]]) for r in roster if r["file"] in totals]
+    absent = [who(r) for r in roster if r["file"] not in totals]
+    return graded, [f for f in totals if f not in listed], absent
+
+
+def who(student: dict) -> str:
+    """A roster row as a warning names the student: its columns but ``file``, and the file.
+
+    Examples
+    --------
+    >>> who({"Student": "Lee, Ann", "ID": "7", "Section": "", "file": "lee.ipynb"})
+    'Lee, Ann / 7 (file lee.ipynb)'
+    >>> who({"Email address": "b@x", "file": ""})
+    'b@x (no file)'
+    """
+    named = " / ".join(v for k, v in student.items() if k != "file" and v) or "a student"
+    return named + (f" (file {student['file']})" if student.get("file") else " (no file)")
 
 
 def _csv(header: list[str], lines: list[list[str]]) -> bytes:
@@ -174,35 +200,33 @@ def _csv(header: list[str], lines: list[list[str]]) -> bytes:
     return text.getvalue().encode("utf-8", "surrogateescape")
 
 
-def canvas(rows, roster: list[dict], column: str) -> tuple[bytes, list[str]]:
-    """Canvas's gradebook import CSV, and the graded files missing from the roster.
+def canvas(rows, roster: list[dict], column: str) -> tuple[bytes, list[str], list[str]]:
+    """Canvas's gradebook import CSV, the graded files missing from the roster, and the
+    students of the roster without a submission (left out of the CSV).
 
-    The header is Canvas's (``Student, ID, SIS User ID, SIS Login ID, Section``,
-    those the roster has) and ``column``, the assignment as Canvas names it
-    (e.g. ``"Modeling 1 (1234)"``, as in its gradebook export).
+    The header is always Canvas's five student columns in its order (``Student, ID,
+    SIS User ID, SIS Login ID, Section``: Canvas reads them by position; those the
+    roster lacks are blank) and ``column``, the assignment as Canvas names it in its
+    gradebook export (e.g. ``"Modeling 1 (1234)"``, the title and the assignment id).
     """
-    totals, unlisted = _join(rows, roster)
-    kept = [c for c in CANVAS_COLUMNS if c in roster[0]] if roster else list(CANVAS_COLUMNS)
-    lines = []
-    for r in roster:
-        total = totals.get(r["file"])
-        lines.append([r[c] for c in kept] + ["" if total is None else f"{total:g}"])
-    return _csv([*kept, column], lines), unlisted
+    graded, unlisted, absent = _join(rows, roster)
+    lines = [[r.get(c, "") for c in CANVAS_COLUMNS] + [f"{total:g}"] for r, total in graded]
+    return _csv([*CANVAS_COLUMNS, column], lines), unlisted, absent
 
 
-def moodle(rows, roster: list[dict], column: str) -> tuple[bytes, list[str]]:
-    """A CSV for Moodle's grade import: the roster's columns but ``file``, and ``column``.
+def moodle(rows, roster: list[dict], column: str) -> tuple[bytes, list[str], list[str]]:
+    """A CSV for Moodle's grade import (the roster's columns but ``file``, and ``column``),
+    the graded files missing from the roster, and the students of the roster without a
+    submission (left out of the CSV: Moodle's CSV import, grade/import/csv/classes/
+    load_data.php, makes an empty or ``-`` cell a grade of null, erasing the grade).
 
     In Moodle (Grades > Import > CSV file) map an identifier column (``Email
     address``, ``ID number``) to the user and ``column`` to the assignment.
     """
-    totals, unlisted = _join(rows, roster)
+    graded, unlisted, absent = _join(rows, roster)
     kept = [c for c in roster[0] if c != "file"] if roster else []
-    lines = []
-    for r in roster:
-        total = totals.get(r["file"])
-        lines.append([r[c] for c in kept] + ["" if total is None else f"{total:g}"])
-    return _csv([*kept, column], lines), unlisted
+    lines = [[r[c] for c in kept] + [f"{total:g}"] for r, total in graded]
+    return _csv([*kept, column], lines), unlisted, absent
 
 
 def gradescope(row, questions, output: str | None = None) -> bytes:

@@ -51,21 +51,40 @@ def read(data: bytes) -> list[list[str]]:
 
 def test_canvas_gets_its_columns_and_the_totals_joined_on_the_exact_file(tmp_path):
     roster = lms.read_roster(write_roster(tmp_path, CANVAS_ROSTER), lms.CANVAS_IDS)
-    data, unlisted = lms.canvas(ROWS, roster, "Modeling 1 (55)")
+    data, unlisted, absent = lms.canvas(ROWS, roster, "Modeling 1 (55)")
     assert read(data) == [["Student", "ID", "SIS User ID", "SIS Login ID", "Section",
                            "Modeling 1 (55)"],
                           ["Smith, Alice", "101", "s1", "alice", "Sec 1", "3"],
-                          ["Bob", "102", "s2", "bob", "Sec 1", "2"],
-                          ["Carol", "103", "s3", "carol", "Sec 2", ""]]   # no submission
+                          ["Bob", "102", "s2", "bob", "Sec 1", "2"]]
     assert unlisted == ["stray.ipynb"]
+    # no submission: no row, so that the import leaves Carol's grade in Canvas as it is
+    assert absent == ["Carol / 103 / s3 / carol / Sec 2 / c@x (file carol.ipynb)"]
+
+
+# Canvas reads its header by position: Student first, ID second, Section the last student
+# column before the assignments (instructure/canvas-lms, lib/gradebook_importer.rb)
+@pytest.mark.parametrize("columns", ["ID", "SIS Login ID", "Section,SIS User ID,Student,ID"])
+def test_canvas_always_gets_its_five_columns_in_its_order(tmp_path, columns):
+    values = {"ID": "101", "SIS Login ID": "alice", "Section": "Sec 1", "SIS User ID": "s1",
+              "Student": "Alice"}
+    names = columns.split(",")
+    roster = lms.read_roster(write_roster(tmp_path, f"{columns},file\n" + ",".join(
+        values[n] for n in names) + ",alice_1/ex.ipynb\n"), lms.CANVAS_IDS)
+    data, _, _ = lms.canvas(ROWS, roster, "HW 1 (12345)")
+    header, line = read(data)
+    assert header == ["Student", "ID", "SIS User ID", "SIS Login ID", "Section", "HW 1 (12345)"]
+    assert line == [values[c] if c in names else "" for c in lms.CANVAS_COLUMNS] + ["3"]
 
 
 def test_moodle_gets_every_roster_column_but_file_and_the_grade(tmp_path):
     roster = lms.read_roster(write_roster(tmp_path, "Email address,file\n"
-                                          "a@x,alice_1/ex.ipynb\nb@x,=bob.ipynb\n"))
-    data, unlisted = lms.moodle(ROWS, roster, "Assignment 1")
+                                          "a@x,alice_1/ex.ipynb\nb@x,=bob.ipynb\n"
+                                          "c@x,carol.ipynb\nd@x,\n"))
+    data, unlisted, absent = lms.moodle(ROWS, roster, "Assignment 1")
+    # Moodle's CSV import makes an empty grade null, erasing it: carol and d get no row
     assert read(data) == [["Email address", "Assignment 1"], ["a@x", "3"], ["b@x", "2"]]
     assert unlisted == ["stray.ipynb"]
+    assert absent == ["c@x (file carol.ipynb)", "d@x (no file)"]
 
 
 @pytest.mark.parametrize("text, need, words", [
@@ -146,13 +165,13 @@ def test_an_lms_without_a_name_pattern_is_refused():
 def test_names_feed_canvas_and_moodle_imports_as_a_roster_would():
     rows = [row("smithbob_LATE_101_9_ex.ipynb", 2.0, 1.0), row("stray.ipynb", 1.0, 0.0)]
     roster, _ = lms.roster_from_names([r.file for r in rows], "canvas")
-    data, unlisted = lms.canvas(rows, roster, "Modeling 1 (55)")
+    data, unlisted, absent = lms.canvas(rows, roster, "Modeling 1 (55)")
     assert read(data) == [[*lms.CANVAS_COLUMNS, "Modeling 1 (55)"],
                           ["smithbob", "101", "", "", "", "3"]]
-    assert unlisted == ["stray.ipynb"]
+    assert (unlisted, absent) == (["stray.ipynb"], [])
     rows = [row("Bob Lee_12_assignsubmission_file_/ex.ipynb", 0.0, 1.0)]
     roster, _ = lms.roster_from_names([r.file for r in rows], "moodle", modified="2026-12-17")
-    data, _ = lms.moodle(rows, roster, lms.MOODLE_GRADE)
+    data, _, _ = lms.moodle(rows, roster, lms.MOODLE_GRADE)
     assert read(data) == [[*lms.MOODLE_WORKSHEET, "Grade"],
                           ["Participant 12", "Bob Lee", "2026-12-17", "1"]]
 
@@ -220,6 +239,31 @@ def test_grade_writes_gradescope_results_for_one_submission(tmp_path):
 
 
 @pytest.mark.integration
+def test_grade_warns_of_canvas_s_column_and_leaves_out_students_without_a_submission(
+        tmp_path, capsys):
+    subs = tmp_path / "subs"
+    (subs / "ann.ipynb").mkdir(parents=True)   # a row (invalid, 0 points) with no kernel
+    roster = write_roster(tmp_path, "ID,file\n101,ann.ipynb\n102,ben.ipynb\n")
+    status = grade.main([str(subs), "--source", str(SOURCE), "--out", str(tmp_path / "c.csv"),
+                         "--format", "canvas", "--roster", str(roster), "--jobs", "1",
+                         *([] if shutil.which("bwrap") else ["--unsafe-no-sandbox"])])
+    assert status == 0
+    assert read((tmp_path / "c.csv").read_bytes()) == [
+        [*lms.CANVAS_COLUMNS, SOURCE.stem], ["", "101", "", "", "", "0"]]   # no row for 102
+    err = capsys.readouterr().err
+    assert ("WARNING: no submission graded for 102 (file ben.ipynb): left out of "
+            f"{tmp_path / 'c.csv'}, so the import leaves the grade in the LMS as it is") in err
+    warning = ("WARNING: --format canvas without --column: the grades go in a column named "
+               f"'{SOURCE.stem}' (the source's name). Canvas matches an assignment by its "
+               "column header exactly as in Canvas's gradebook export, the title and the "
+               'assignment id in parentheses, e.g. "HW 1 (12345)"; any other header makes '
+               "Canvas create a new assignment. Pass --column with the header of your Canvas "
+               "export.")
+    assert err.count(warning) == 2                          # before the grading and after it
+    assert err.index(warning) < err.index("ann.ipynb: 0/")
+
+
+@pytest.mark.integration
 def test_grade_writes_a_canvas_import_from_the_file_names(tmp_path, capsys):
     import nbformat
     subs = tmp_path / "download"
@@ -235,8 +279,10 @@ def test_grade_writes_a_canvas_import_from_the_file_names(tmp_path, capsys):
     assert status == 0
     assert read((tmp_path / "c.csv").read_bytes()) == [
         [*lms.CANVAS_COLUMNS, "HW 1 (55)"], ["núñezjosé", "4242", "", "", "", "2"]]
+    err = capsys.readouterr().err
     assert ("WARNING: hw-of-someone.ipynb does not match the names of a canvas download "
-            "(lastfirst[_LATE]_USERID_ATTACHMENTID_name.ipynb)") in capsys.readouterr().err
+            "(lastfirst[_LATE]_USERID_ATTACHMENTID_name.ipynb)") in err
+    assert "without --column" not in err
 
 
 def test_the_lms_examples_hold():
