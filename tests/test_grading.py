@@ -16,6 +16,7 @@ import re
 import shutil
 import socket
 import sys
+import tempfile
 import threading
 import time
 from pathlib import Path
@@ -260,9 +261,18 @@ SPECIAL = {"fifo.ipynb": "a FIFO", "folder.ipynb": "a folder", "link.ipynb": "sy
 
 
 @pytest.fixture(scope="module")
-def graded(course, tmp_path_factory):
-    """The batch through ``grade.py``: rows by file name, and the batch's wall-clock time."""
-    folder = tmp_path_factory.mktemp("submissions")
+def graded(course):
+    """The batch through ``grade.py``: rows by file name, and the batch's wall-clock time.
+
+    The submissions lie in a folder every user may read, it and its parents mode 755 (not
+    under pytest's private base), as in issue 15's "another student's submission in a 755
+    folder": the submissions' own user ids do not keep them apart there, only the sandbox.
+    """
+    base = Path(tempfile.mkdtemp(prefix="ctrlmodels-test-grading-"))   # in /tmp, sticky
+    base.chmod(0o755)
+    folder = base / "submissions"
+    folder.mkdir()
+    folder.chmod(0o755)
     token = f"ctrlmodels-litter-{os.getpid()}-{time.time_ns()}"
     listener = socket.create_server(("127.0.0.1", 0))
     listener.settimeout(0.5)
@@ -283,6 +293,8 @@ def graded(course, tmp_path_factory):
             (folder / name).write_text(content)
         else:
             nbformat.write(content, folder / name)
+    for path in folder.rglob("*"):
+        path.chmod(0o755 if path.is_dir() else 0o644)
     os.mkfifo(folder / "fifo.ipynb")
     (folder / "folder.ipynb").mkdir()
     (folder / "link.ipynb").symlink_to(folder / "solution.ipynb")
@@ -299,9 +311,10 @@ def graded(course, tmp_path_factory):
     listener.close()
     with open(out, newline="", encoding="utf-8") as f:
         rows = list(csv.DictReader(f))
-    return {"status": status, "seconds": seconds, "files": sorted([*written, *SPECIAL]),
-            "rows": {r["file"]: r for r in rows}, "header": list(rows[0]), "calls": calls,
-            "token": token, "feedback": feedback, "out": out}
+    yield {"status": status, "seconds": seconds, "files": sorted([*written, *SPECIAL]),
+           "rows": {r["file"]: r for r in rows}, "header": list(rows[0]), "calls": calls,
+           "token": token, "feedback": feedback, "out": out, "folder": folder}
+    shutil.rmtree(base, ignore_errors=True)
 
 
 def points(row) -> float:
@@ -536,7 +549,10 @@ def test_a_submission_leaves_no_file_in_the_shared_temporary_folders(graded, fol
 @needs_bwrap
 @pytest.mark.parametrize("file", ["reads-other.ipynb", "reads-clone.ipynb"])
 def test_a_submission_cannot_read_another_submission_or_the_clones_sources(graded, file):
-    assert os.access(SOURCE, os.R_OK)   # the grader can: only the sandbox stops it
+    # every user of the machine can read them, the submissions' user ids too: only the
+    # sandbox stops it
+    target = graded["folder"] / "solution.ipynb" if file == "reads-other.ipynb" else SOURCE
+    assert sandbox.readable_by_others(target)
     row = graded["rows"][file]
     assert (row["status"], points(row)) == ("ok", 0)
 
@@ -549,8 +565,13 @@ def test_each_submission_gets_a_feedback_file_with_every_question(graded, course
     for number, q in enumerate(course["assignment"].questions, start=1):
         assert f"## {number}. `{q.name}`: right, {q.points:g} of {q.points:g} points" in text
     wrong = (graded["feedback"] / "wrong-zeta.md").read_text()
+    assert "**10 of 12 points.**" in wrong
     assert "## 4. `zeta`: wrong, 0 of 2 points" in wrong
     assert "`wn`: right" in wrong
+    # the zeta section holds the check's diagnosis: b/(2km) = 4/(2*50*2) = 0.02 is the
+    # hidden check's named wrong formula
+    zeta = wrong.split("## 4. `zeta`")[1].split("## 5.")[0]
+    assert "b/(2km)" in zeta and "0.02" in zeta, zeta
 
 
 def test_feedback_files_are_named_apart_and_inside_the_folder(graded):
