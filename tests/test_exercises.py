@@ -310,7 +310,8 @@ def test_named_wrong_formula():
 
 def test_sign_error():
     assert "wrong sign" in exercise("12-self-check", "pole").check(1000).message
-    assert "wrong sign" in exercise("03-op-amp-circuits", "amp_gain").check(4.7).message
+    # G = -R_f/R_in = -330/22 = -15
+    assert "wrong sign" in exercise("03-op-amp-circuits", "amp_gain").check(15).message
 
 
 def test_wrong_dimension_is_explained_and_the_reciprocal_spotted():

@@ -22,7 +22,7 @@ from .symbolic import Symbolic
 def first_order_circuits() -> ExerciseSet:
     """Notebook 01: the RC and RL circuits."""
     rc = RCCircuit(R=4.7e3, C=10e-6)
-    rl = RLCircuit(R=100.0, L=0.1)
+    rl = RLCircuit(R=250.0, L=0.5)                  # the notebook's RL circuit: 100 Ω, 0.1 H
     G = rc.tf()
     low, high = abs(G(0)), abs(G(1j * 1e4 / rc.tau))
     filter_kind = "low-pass" if low > 10 * high else "high-pass" if high > 10 * low else "all-pass"
@@ -51,8 +51,8 @@ def first_order_circuits() -> ExerciseSet:
             hint="KVL: V_in = R·I + V_C with I = C·s·V_C."),
         Exercise(
             "rl_tau",
-            "A series RL circuit has $R = 100$ Ω and $L = 0.1$ H. What is its time constant, "
-            "in seconds?",
+            f"A series RL circuit has $R = {rl.R:g}$ Ω and $L = {rl.L:g}$ H. What is its time "
+            "constant, in seconds?",
             Numeric(rl.tau, "s", alternatives={"τ = R/L": rl.R / rl.L, "τ = R·L": rl.R * rl.L}),
             hint="The pole is at s = -R/L."),
         Exercise(
@@ -124,11 +124,12 @@ def series_rlc() -> ExerciseSet:
 
 def op_amp_circuits() -> ExerciseSet:
     """Notebook 03: ideal op-amp stages."""
-    amp = InvertingAmplifier(R_in=10e3, R_f=47e3)
+    # the notebook's stages are 10 kΩ/47 kΩ and 10 kΩ/100 kΩ/10 nF: other values here
+    amp = InvertingAmplifier(R_in=22e3, R_f=330e3)
     integrator = Integrator(R=100e3, C=1e-6)
     pure = Differentiator(R=10e3, C=1e-6)
     filtered = FilteredDifferentiator(R=10e3, C=1e-6, R_s=100.0)
-    lowpass = ActiveLowPass(R_in=10e3, R_f=100e3, C_f=10e-9)
+    lowpass = ActiveLowPass(R_in=15e3, R_f=120e3, C_f=22e-9)
     G = pure.tf()
     growth = abs(G(1j * 1e5)) / abs(G(1j * 1e4))        # gain per decade at high frequency
     noisy = "Its gain grows without bound with frequency, so it amplifies high-frequency noise"
@@ -138,8 +139,8 @@ def op_amp_circuits() -> ExerciseSet:
     return ExerciseSet("03-op-amp-circuits", "Self-check: op-amp circuits", [
         Exercise(
             "amp_gain",
-            "An inverting amplifier has $R_{in} = 10$ kΩ and $R_f = 47$ kΩ. What is its "
-            "voltage gain $V_{out}/V_{in}$?",
+            f"An inverting amplifier has $R_{{in}} = {amp.R_in / 1e3:g}$ kΩ and $R_f = "
+            f"{amp.R_f / 1e3:g}$ kΩ. What is its voltage gain $V_{{out}}/V_{{in}}$?",
             Numeric(amp.gain, "V/V", alternatives={
                 "G = -R_in/R_f (the resistors swapped)": -amp.R_in / amp.R_f,
                 "G = 1 + R_f/R_in (the non-inverting amplifier)": 1 + amp.R_f / amp.R_in}),
@@ -153,8 +154,9 @@ def op_amp_circuits() -> ExerciseSet:
             hint="G = -Z_f/Z_in with Z_f = 1/(sC)."),
         Exercise(
             "lowpass_gain",
-            "An active low-pass filter has $R_{in} = 10$ kΩ and $R_f = 100$ kΩ in parallel "
-            "with $C_f = 10$ nF. What is its gain at DC?",
+            f"An active low-pass filter has $R_{{in}} = {lowpass.R_in / 1e3:g}$ kΩ and $R_f = "
+            f"{lowpass.R_f / 1e3:g}$ kΩ in parallel with $C_f = {lowpass.C_f * 1e9:g}$ nF. What "
+            "is its gain at DC?",
             Numeric(lowpass.dc_gain(), "V/V", alternatives={
                 "G = -R_in/R_f (the resistors swapped)": -lowpass.R_in / lowpass.R_f}),
             hint="At DC the capacitor is an open circuit."),

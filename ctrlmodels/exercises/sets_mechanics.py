@@ -214,7 +214,8 @@ def rotational_systems() -> ExerciseSet:
 
 def pendulum_linearization() -> ExerciseSet:
     """Notebook 06: the pendulum and its linear model."""
-    p = Pendulum(m=0.5, L=1.0)
+    p = Pendulum(m=0.5, L=1.0)                      # the notebook's pendulum
+    shorter = Pendulum(m=0.5, L=0.6)                # the period asked of another length
     heavier = dataclasses.replace(p, m=2 * p.m)
     ratio = heavier.linearize().wn / p.linearize().wn
     swing = math.radians(60)
@@ -230,11 +231,11 @@ def pendulum_linearization() -> ExerciseSet:
     return ExerciseSet("06-pendulum-linearization", "Self-check: the pendulum", [
         Exercise(
             "period",
-            f"A pendulum has length $L = {p.L:g}$ m (with $g = {p.g:g}$ m/s²). What is the period "
-            "of its small oscillations?",
-            Numeric(p.small_angle_period, "s", alternatives={
-                "T = 2π√(g/L)": 2 * math.pi * math.sqrt(p.g / p.L),
-                "T = √(L/g) (that is 1/ω_n)": math.sqrt(p.L / p.g)}),
+            f"A pendulum has length $L = {shorter.L:g}$ m (with $g = {shorter.g:g}$ m/s²). What "
+            "is the period of its small oscillations?",
+            Numeric(shorter.small_angle_period, "s", alternatives={
+                "T = 2π√(g/L)": 2 * math.pi * math.sqrt(shorter.g / shorter.L),
+                "T = √(L/g) (that is 1/ω_n)": math.sqrt(shorter.L / shorter.g)}),
             hint="ω_n = √(g/L) and T = 2π/ω_n."),
         Exercise(
             "validity",
@@ -283,8 +284,8 @@ def gears_and_levers() -> ExerciseSet:
     pair = GearTrain.from_teeth((20, 60))
     train = GearTrain.from_ratios(3, 4)
     J_load = 0.72                                       # [kg·m²]
-    lever = Lever(l_in=0.6, l_out=0.2)
-    effort = 100.0                                      # [N]
+    lever = Lever(l_in=0.8, l_out=0.15)                 # the notebook's: 0.6 m, 0.2 m
+    load = 240.0                                        # [N]
     reduction = GearTrain.from_ratios(10)
     seen = reduction.reflect_to_input(1.0)              # load inertia as seen, per kg·m²
     factors = {"10 times smaller": 0.1, "100 times smaller": 0.01, "10 times larger": 10.0,
@@ -321,11 +322,12 @@ def gears_and_levers() -> ExerciseSet:
         Exercise(
             "lever",
             f"A lever has effort arm $l_{{in}} = {lever.l_in:g}$ m and load arm "
-            f"$l_{{out}} = {lever.l_out:g}$ m. What force does an effort of {effort:g} N exert "
-            "on the load?",
-            Numeric(lever.output_force(effort), "N", alternatives={
-                "MA = l_out/l_in": effort * lever.l_out / lever.l_in}),
-            hint="Moments balance about the fulcrum: F_in·l_in = F_out·l_out."),
+            f"$l_{{out}} = {lever.l_out:g}$ m. What effort lifts a load of {load:g} N?",
+            Numeric(load / lever.mechanical_advantage, "N", alternatives={
+                "F_in = F_out·l_in/l_out (the arms swapped)": lever.output_force(load),
+                "F_in = F_out (no mechanical advantage)": load}),
+            hint="Moments balance about the fulcrum: F_in·l_in = F_out·l_out; here F_out is "
+                 "given."),
         Exercise(
             "tf",
             "A motor of rotor inertia `J_m` drives a load of inertia `J_L` through ideal gears "

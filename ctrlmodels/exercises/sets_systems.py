@@ -56,10 +56,10 @@ def dc_motors() -> ExerciseSet:
                 "τ = v_a/(R_a K_t)": v_a / (motor.Ra * motor.Kt)}),
             hint="At rest there is no back-EMF, so i_a = v_a/R_a."),
         Exercise(
-            "tau_m",
+            "motor_time_constant",
             f"With also $J = {motor.J:g}$ kg·m², $B = {motor.B:g}$ N·m·s/rad and $K_e = "
-            f"{motor.Ke:g}$ V·s/rad, what is the time constant $\\tau_m$ of the simplified "
-            "(L_a neglected) model?",
+            f"{motor.Ke:g}$ V·s/rad, what is the motor time constant (the chapter's $\\tau_m$) "
+            "of the simplified (L_a neglected) model?",
             Numeric(Q(motor.motor_time_constant, "s"), "ms", alternatives={
                 "τ = J/B (the rotor alone, without back-EMF)":
                     Q(motor.mechanical_time_constant, "s").to("ms").magnitude,
@@ -135,8 +135,10 @@ def voice_coil_laws(back_emf: bool = True) -> Laws:
 def modeling_procedure() -> ExerciseSet:
     """Notebook 09: the eight steps, on a motor driving a mass through gears; then a voice
     coil, a system the notebook does not model."""
-    plant = MotorDrivenMass(Ra=1.0, La=0.5e-3, Kt=0.05, Ke=0.05, J_m=1e-4, B_m=1e-5, N=10.0,
-                            r=0.02, m=2.0, b=5.0)
+    # the notebook's plant with a heavier carriage (5 kg, not 2) and a 4:1 gear (not 10:1, and
+    # none of the ratios its table shows), so that J_eq and the speed are the student's to find
+    plant = MotorDrivenMass(Ra=1.0, La=0.5e-3, Kt=0.05, Ke=0.05, J_m=1e-4, B_m=1e-5, N=4.0,
+                            r=0.02, m=5.0, b=5.0)
     reflected = plant.reflected_motor()
     v_a = 12.0                                                  # [V]
     speed = plant.dc_gain("v") * v_a
@@ -255,12 +257,12 @@ def modeling_procedure() -> ExerciseSet:
 
 def fluid_thermal() -> ExerciseSet:
     """Notebook 10: tanks and heated bodies."""
-    tank = LiquidTank(A=1.5, R=200.0)
+    tank = LiquidTank(A=2.5, R=480.0)                         # the notebook's: 1.5 m², 200 s/m²
     turbulent = TurbulentTank(A=1.5, k_v=5e-3)
     h0 = 0.64                                                   # [m]
     linear = turbulent.linearize(h0=h0)
-    body = ThermalMass(C_th=180.0, R_th=2.5, T_amb=Q(20, "degC"))
-    heater = 8.0                                                # [W]
+    body = ThermalMass(C_th=180.0, R_th=4.0, T_amb=Q(25, "degC"))   # the notebook's: 2.5 K/W
+    heater = 6.0                                                # [W]
     rise = body.dc_gain() * heater
     c, _ = correspondence(LiquidTank, ParallelRC, "potential-voltage")
     area_element = ELEMENTS[c.parameters["A"][0]]
@@ -320,7 +322,7 @@ def fluid_thermal() -> ExerciseSet:
 
 def analogous_systems() -> ExerciseSet:
     """Notebook 11: force-voltage and force-current analogies."""
-    msd = MassSpringDamper(m=0.5, b=2.0, k=50.0)
+    msd = MassSpringDamper(m=0.5, b=2.0, k=200.0)       # the notebook's: 2 kg, 4 N·s/m, 50 N/m
     series = analog(msd, SeriesRLC, "force-voltage")
     parallel = analog(msd, ParallelRLC, "force-current")
     fc, _ = correspondence(MassSpringDamper, ParallelRLC, "force-current")
