@@ -118,8 +118,8 @@ CHOICE = {
     ("07-gears-and-levers", "reduction"): "100 times smaller",
     # the field circuit's pole and the rotor's
     ("08-dc-motors", "field_order"): "second",
-    # states i_a, ω, x
-    ("09-modeling-procedure", "order"): "third",
+    # the carriage's speed needs the states i_a and ω only (x is their integral)
+    ("09-modeling-procedure", "order"): "second",
     # one loop (KVL), two bodies (Newton)
     ("09-modeling-procedure", "laws"): "KVL (armature) and Newton's laws (rotor, mass)",
     # A dh/dt = q like C dv/dt = i

@@ -417,7 +417,10 @@ def test_new_exercises_have_a_hint_and_a_solution_that_shows_the_derived_key(set
 def test_solution_opens_only_after_an_answer_has_been_checked():
     ex = Exercise("tau", "τ?", Symbolic(1 / (s + 1), {}), hint="Look at the pole.",
                   solution="τ = 1 s, the inverse of the pole.")
-    assert "Try **tau** first" in ex.solution().text and "Look at the pole" in str(ex.solution())
+    before = ex.solution().text
+    assert "Try **tau** first" in before and "hint is under the exercise" in before
+    assert "Look at the pole" not in before          # the hint is opened, not printed
+    assert "Look at the pole" in ex._repr_markdown_()
     ex.check(...)                                    # the notebook's placeholder: no attempt
     ex.check(None)
     assert "Try" in ex.solution()._repr_markdown_()

@@ -274,12 +274,13 @@ class Exercise:
         """The worked solution, once an answer to this exercise has been checked.
 
         Before any attempt (an answer other than None or ``...`` given to
-        :meth:`check`) it says to try first, and shows the hint.
+        :meth:`check`) it says to try first, and where the hint is: a notebook stores
+        this cell's output, and the hint is the student's to open, not shown for them.
         """
         if not self.worked_solution:
             return Solution(f"**{self.key}** has no worked solution; its hint: {self.hint}")
         if not self._attempted:
-            hint = f" *Hint:* {self.hint}" if self.hint else ""
+            hint = " The hint is under the exercise, folded." if self.hint else ""
             return Solution(f"Try **{self.key}** first: the worked solution opens once you "
                             f"have checked an answer with `.check(...)`.{hint}")
         return Solution(f"**Worked solution of {self.key}.**\n\n{self.worked_solution}")

@@ -145,8 +145,9 @@ def modeling_procedure() -> ExerciseSet:
     simple = reflected.simplified()
     r, N = plant.symbols()["r"], plant.symbols()["N"]
     symbols = {**simple.symbols(), "r": r, "N": N}
-    full_order = ORDINALS[order(plant.tf())]
-    reduced_order = ORDINALS[order(plant.assembled_tf(neglect_La=True))]
+    # the notebook finds X/V_a's order; the exercise asks the carriage speed's
+    speed_order = ORDINALS[order(plant.tf("v"))]
+    position_order = ORDINALS[order(plant.tf())]
     laws = plant.laws().conservation_name
     coil_symbols = voice_coil_symbols()
     coil_x = transfer_function(voice_coil_laws(), "v_in", "x")
@@ -180,14 +181,17 @@ def modeling_procedure() -> ExerciseSet:
             hint="Reflect b to the motor shaft (b r²/N²), find ω from K_m, then v = r ω/N."),
         Exercise(
             "order",
-            "What is the order of $X(s)/V_a(s)$ with the armature inductance kept?",
-            Choice(full_order, ["first", "second", "third", "fourth"], {
-                full_order: "The armature current, the motor speed and the integration from "
-                            "speed to position each add a pole.",
-                reduced_order: f"That is the {reduced_order}-order model with L_a neglected.",
-                "first": "Position is the integral of speed, which itself has dynamics.",
+            "What is the order of the carriage's speed $V(s)/V_a(s)$ (not its position) with "
+            "the armature inductance kept?",
+            Choice(speed_order, ["first", "second", "third", "fourth"], {
+                speed_order: "The armature current and the motor speed each store energy; the "
+                             "carriage's speed is the motor speed times r/N, no new state.",
+                position_order: "That is X(s)/V_a(s): the integration from speed to position "
+                                "adds a pole that the speed does not have.",
+                "first": "That is the model with L_a neglected; with L_a the current is a "
+                         "state too.",
                 "fourth": "The gear and the rack are rigid: they add no energy store."}),
-            hint="Count the states: current, speed, position."),
+            hint="Count the energy stores that the speed depends on."),
         Exercise(
             "laws",
             "Which conservation laws does Step 3 need for the motor-driven mass?",
