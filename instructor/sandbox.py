@@ -141,7 +141,7 @@ class Sandbox:
         If no setup asked for can run the interpreter with nbclient and ipykernel.
     """
 
-    bwrap_path = "bwrap"   # the absolute path of the bwrap found, once found
+    bwrap_path = "bwrap"   # __init__ sets the one found; a Sandbox made without it uses PATH's
 
     def __init__(self, jobs: int, use_bwrap: bool | None = None):
         self.isolated = os.geteuid() == 0
@@ -152,12 +152,13 @@ class Sandbox:
         self.base = Path(tempfile.mkdtemp(prefix="ctrlmodels-grade-"))
         self.base.chmod(0o711)   # the users may enter their own homes, not list them
         # the bwrap found here is the one probed and run (the runs' PATH is not the grader's)
-        self.bwrap_path = shutil.which("bwrap") or "bwrap"
+        found = shutil.which("bwrap")
+        self.bwrap_path = found or "bwrap"
         self._probe_error = ""
-        if use_bwrap and not shutil.which("bwrap"):
+        if use_bwrap and not found:
             self.close()
             raise SandboxError("bubblewrap (bwrap) is not installed; " + INSTALL_BWRAP)
-        wanted = bool(shutil.which("bwrap")) if use_bwrap is None else use_bwrap
+        wanted = bool(found) if use_bwrap is None else use_bwrap
         tries = [True] if use_bwrap else dict.fromkeys([wanted, False])
         for self.bwrap in tries:   # the first setup that works
             for self.python, self.sites in _interpreters():
