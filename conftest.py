@@ -9,16 +9,22 @@ temporary one), so each model's laws are solved by sympy once
 (``ctrlmodels.derivation.stored``); graded submissions do not see it (the sandbox
 gives them an environment of their own).
 
-Tests are spread one by one, except what must run whole on one worker, which is put
-in a group:
+Tests are spread in batches of up to ``BATCH`` neighbours of one module, except what
+must run whole on one worker, which is one group:
 
 * a notebook's nbval cells (they share one kernel, in order);
 * every test of a module where one test uses a module-scoped fixture (a JupyterLab
   server, a built website, a graded batch of submissions, executed notebooks): on two
   workers it would be made twice, and the grading tests count the processes that
   their module's batch left behind.
+
+Batches, not single tests: ``loadgroup`` hands a worker its next group only as the
+last-but-two finishes, one message each way per group, and scans all the worker's groups
+to count what is pending; one group per test made the quick run about a fifth slower
+(36-42 s against 31-38 s, 2026-12-22, a noisy host).
 """
 
+import collections
 import os
 import shutil
 import sys
@@ -30,6 +36,7 @@ import pytest
 from ctrlmodels.derivation import CACHE_VARIABLE
 
 SHARED_SCOPES = ("module", "package", "session")
+BATCH = 40      # tests of one module per group where no fixture binds them together
 
 
 def _shares_a_fixture(item) -> bool:
@@ -42,9 +49,14 @@ def _shares_a_fixture(item) -> bool:
 @pytest.hookimpl(tryfirst=True)   # before xdist reads the marks
 def pytest_collection_modifyitems(items):
     whole = {item.path for item in items if item.path.suffix == ".ipynb" or _shares_a_fixture(item)}
+    loose = collections.Counter()
     for item in items:
         if item.path in whole:
             item.add_marker(pytest.mark.xdist_group(item.path.stem))
+        else:
+            batch = loose[item.path] // BATCH
+            loose[item.path] += 1
+            item.add_marker(pytest.mark.xdist_group(f"{item.path.stem}:{batch}"))
 
 
 def pytest_configure(config):

@@ -96,7 +96,8 @@ function render({ model, el }) {
     "aria-label": "The mechanical and the electrical response, overlaid" }, root);
   const axes = new Axes(plot, { left: 64, top: 22, width: 420, height: 180,
     title: "the two responses, overlaid" });
-  svg("line", { class: "zero", stroke: "#888", "stroke-width": 1, "vector-effect": "non-scaling-stroke" }, axes.data);
+  const zero = svg("line", { class: "zero", stroke: "#888", "stroke-width": 1,
+    "vector-effect": "non-scaling-stroke" }, axes.data);
   const mechanical = axes.curve({ stroke: "#1f77b4", "stroke-width": 6, "stroke-opacity": 0.5,
     class: "mechanical" });
   const electrical = axes.curve({ stroke: "#d62728", "stroke-width": 1.8, "stroke-dasharray": "6 4",
@@ -145,7 +146,7 @@ function render({ model, el }) {
     return [html("td", {}, tr), html("td", { class: "readout" }, tr)];
   });
 
-  let r = null, shownTime = Infinity, shownAnalogy = null;
+  let r = null, shownTime = Infinity, shownAnalogy = null, slots = [];
 
   function compute() {
     const analogy = model.get("analogy"), excitation = model.get("excitation"), A = S.analogies[analogy];
@@ -176,6 +177,7 @@ function render({ model, el }) {
     const { A, span, runs, mech, elec, forms } = r;
     if (shownAnalogy !== r.analogy) {
       schematicBox.innerHTML = A.schematic;
+      slots = [...schematicBox.querySelectorAll("[data-value]")];   // once per schematic
       mappingBox.innerHTML = `<b>${A.name} analogy</b>${A.mapping_html}`;
       shownAnalogy = r.analogy;
     }
@@ -185,8 +187,7 @@ function render({ model, el }) {
     axes.xlabel.textContent = `time t [${unit}]`;
     setCurve(mechanical, runs.mechanical.t, runs.mechanical.y[0]);
     setCurve(electrical, runs.electrical.t, runs.electrical.y[0]);
-    const zero = axes.data.querySelector("line.zero");
-    for (const [k, v] of Object.entries({ x1: 0, x2: span, y1: 0, y2: 0 })) zero.setAttribute(k, v);
+    setAttributes(zero, { x1: 0, x2: span, y1: 0, y2: 0 });
     electricalLegend.textContent = `electrical: ${A.curve_label}`;
     mechanical.style.display = model.get("show_mechanical") ? "" : "none";
     electrical.style.display = model.get("show_electrical") ? "" : "none";
@@ -194,7 +195,7 @@ function render({ model, el }) {
     showElectrical.setAttribute("aria-pressed", String(model.get("show_electrical")));
     barLabel.textContent = A.bar_label;
     barScale.textContent = `±${formatG(r.barLimit, 3)}`;
-    for (const slot of schematicBox.querySelectorAll("[data-value]")) {
+    for (const slot of slots) {
       const name = slot.dataset.value, units = { R: "Ω", L: "H", C: "F" };
       slot.textContent = elec[name] === Infinity ? "∞" : eng(elec[name], units[name]);
     }
@@ -232,9 +233,7 @@ function render({ model, el }) {
     bar.setAttribute("y", Math.min(middle, middle - height));
     bar.setAttribute("height", Math.abs(height));
     const [px] = axes.toPx(t, 0);
-    for (const [k, v] of Object.entries({ x1: px, x2: px, y1: axes.top, y2: axes.top + axes.height })) {
-      cursor.setAttribute(k, v);
-    }
+    setAttributes(cursor, { x1: px, x2: px, y1: axes.top, y2: axes.top + axes.height });
     clock.textContent = `t = ${formatG(t, 3)} s: x = ${eng(x, "m")}, ${r.A.bar_label.split(" ")[0]} = ${formatG(barValue, 3)}`
       + `${pushed ? `; input ${r.A.input}${r.excitation === "step" ? " step" : " impulse"}` : ""}`;
     Object.assign(root.dataset, { time: t, x, y, bar: barValue, barHeight: height,

@@ -102,7 +102,8 @@ function render({ model, el }) {
     return t;
   };
   label(175, C.top - 14, "R<tspan baseline-shift='sub' font-size='75%'>a</tspan>");
-  const laLabel = label(250, C.top - 14, "");
+  const laNeglected = svg("tspan", {}, label(250, C.top - 14,
+    "L<tspan baseline-shift='sub' font-size='75%'>a</tspan>"));     // " neglected" or ""
   const live = {
     v_a: liveText(drawing, { x: C.left + 28, y: C.mid + 4, "font-size": 12 }, "v", "a", "v_a"),
     e_b: liveText(drawing, { x: C.right - 28, y: C.mid + 4, "font-size": 12, "text-anchor": "end" },
@@ -291,14 +292,12 @@ function render({ model, el }) {
     zoom.xlabel.textContent = `time t [${zunit}]`;
     setCurve(zoomCurve, r.zoomT, r.zoomI);
     const [tx] = zoom.toPx(r.electricalTimeConstant, 0);
-    for (const [a, v] of Object.entries({ x1: tx, x2: tx, y1: zoom.top, y2: zoom.top + zoom.height })) {
-      tauMark.setAttribute(a, v);
-    }
+    setAttributes(tauMark, { x1: tx, x2: tx, y1: zoom.top, y2: zoom.top + zoom.height });
     tauText.setAttribute("x", tx + 3);
     tauText.setAttribute("y", zoom.top + 12);
     coil.style.display = r.includeLa ? "" : "none";
     plainWire.style.display = r.includeLa ? "none" : "";
-    laLabel.innerHTML = `L<tspan baseline-shift='sub' font-size='75%'>a</tspan>${r.includeLa ? "" : " neglected"}`;
+    laNeglected.textContent = r.includeLa ? "" : " neglected";
     laButton.setAttribute("aria-pressed", String(r.includeLa));
     for (const n of MOTOR_NAMES) sliders[n].show(r.p[n]);
     r.currentScale = maxAbs([r.i_a, r.zoomI]);
@@ -362,9 +361,7 @@ function render({ model, el }) {
     const [scale] = timeUnit(r.span);
     for (const [name, ax] of Object.entries(axes)) {
       const [px] = ax.toPx(t, 0);
-      for (const [a, v] of Object.entries({ x1: px, x2: px, y1: ax.top, y2: ax.top + ax.height })) {
-        cursors[name].setAttribute(a, v);
-      }
+      setAttributes(cursors[name], { x1: px, x2: px, y1: ax.top, y2: ax.top + ax.height });
     }
     timeInput.value = String(Math.round(t / r.h));
     timeShown.textContent = `${formatG(t / scale, 4)} of ${formatG(r.span / scale, 4)} ${timeUnit(r.span)[1]}`;

@@ -212,10 +212,8 @@ function bisect(f, a, b) {
 // and the last exit from the band are then found by bisection on the exact solution.
 // (Python: analysis.second_order_metrics, for the models it covers.)
 const MAX_SAMPLES = 50000;
-function stepMetrics(sys, u, out, poles, band) {
-  const n = sys.A.length, rest = new Array(n).fill(0), free = u.map(() => 0);
-  const direct = sys.D[out].reduce((s, d, j) => s + d * u[j], 0);
-  const final = dcGain(sys)[out].reduce((s, g, j) => s + g * u[j], 0);
+// The samples stepMetrics takes for these poles: {slowest, wd [rad/s], h [s], points}
+function metricsGrid(poles, band) {
   const slowest = Math.min(...poles.map(([re]) => Math.abs(re)));
   const wd = Math.max(...poles.map(([, im]) => Math.abs(im)));
   // long enough to settle and to show the first extrema (a period can be longer)
@@ -226,7 +224,13 @@ function stepMetrics(sys, u, out, poles, band) {
   // horizon of the lightest damping: R = 1 Ω, L = 1 H, C = 0.1 µF takes 3900 periods to settle)
   const h = Math.max(Math.min(horizon / 4000, wd > 0 ? Math.PI / (8 * wd) : Infinity),
     horizon / MAX_SAMPLES);
-  const points = Math.ceil(horizon / h) + 1;
+  return { slowest, wd, h, points: Math.ceil(horizon / h) + 1 };
+}
+function stepMetrics(sys, u, out, poles, band) {
+  const n = sys.A.length, rest = new Array(n).fill(0), free = u.map(() => 0);
+  const direct = sys.D[out].reduce((s, d, j) => s + d * u[j], 0);
+  const final = dcGain(sys)[out].reduce((s, g, j) => s + g * u[j], 0);
+  const { slowest, wd, h, points } = metricsGrid(poles, band);
   const perPeriod = wd > 0 ? 2 * Math.PI / (wd * h) : Infinity;
   const Bu = matvec(sys.B, u);
   const step = simulate(sys, u, rest, h, points), response = step.y[out];

@@ -165,8 +165,7 @@ function render({ model, el }) {
       appliedText: r.excitation === "step" ? `f = ${S.step_force} N` : `impulse ${S.impulse} N·s` });
     for (const [{ line, dot }, axes, y] of [[cursors[0], xAxes, x], [cursors[1], vAxes, v]]) {
       const [px, py] = axes.toPx(t, y);
-      for (const [k, value] of Object.entries({ x1: px, x2: px, y1: axes.top,
-        y2: axes.top + axes.height })) line.setAttribute(k, value);
+      setAttributes(line, { x1: px, x2: px, y1: axes.top, y2: axes.top + axes.height });
       dot.setAttribute("cx", px);
       dot.setAttribute("cy", py);
     }

@@ -3,6 +3,14 @@
 // sends; the Python reference of every number is ctrlmodels.microsims.rlc_explorer.
 
 const POINTS = 801;                   // samples of the plotted response (as Python's)
+// Step metrics over more samples than this (light damping, which takes thousands of
+// periods to settle: up to 50 000 samples, 15 to 30 ms) wait until the page is idle, so
+// that a slider dragged there still draws every move; the readouts say so meanwhile.
+const LIVE_METRICS_SAMPLES = 10000;
+const METRIC_ROW = 5;                 // overshoot, peak time, settling time: the last rows
+const whenIdle = window.requestIdleCallback
+  ? (f) => { const id = requestIdleCallback(f, { timeout: 300 }); return () => cancelIdleCallback(id); }
+  : (f) => { const id = setTimeout(f, 50); return () => clearTimeout(id); };
 const PLOT = { width: 560, height: 320 };
 
 function logSlider(parent, name, unit, [low, high], steps) {
@@ -56,6 +64,8 @@ function render({ model, el }) {
     return html("td", { class: "readout" }, tr);
   });
   html("div", { class: "note" }, panel, S.critical_note);
+  // the schematic's value labels, found once (a search per move cost 0.2 ms)
+  const slots = Object.fromEntries(names.map((n) => [n, [...panel.querySelectorAll(`[data-value="${n}"]`)]]));
   const controls = html("div", { class: "controls" }, root);
   const sliders = Object.fromEntries(names.map((n) =>
     [n, logSlider(html("div", {}, controls), n, units[n], S.ranges[n], S.steps_per_decade)]));
@@ -90,9 +100,39 @@ function render({ model, el }) {
   });
   const poleMarks = svg("g", { class: "poles", "stroke-width": 2.2 }, inset.overlay);
   const axisLines = svg("g", { stroke: "#888", "stroke-width": 0.8 }, inset.overlay);
+  svg("line", {}, axisLines);                  // the real axis and the imaginary axis
+  svg("line", {}, axisLines);
 
   let span = null;                       // the time axis, kept while it shows the response well
   let shown = {};
+
+  let cancelMetrics = () => {};
+  // the peak marker, the settling line and their readouts; metrics null: being computed
+  function showMetrics(metrics, damping, span) {
+    root.dataset.metrics = metrics ? "shown" : "pending";
+    const oscillates = damping === "underdamped" || damping === "undamped";
+    const peakShown = metrics !== null && oscillates && metrics.peakTime !== null
+      && metrics.peakTime <= span;
+    peakMarker.style.display = peakShown ? "" : "none";
+    if (peakShown) {
+      const [px, py] = main.toPx(metrics.peakTime, metrics.peak);
+      peakMarker.setAttribute("transform", `translate(${px},${py})`);
+      Object.assign(peakMarker.dataset, { t: metrics.peakTime, y: metrics.peak });
+    }
+    const settles = metrics !== null && Number.isFinite(metrics.settling) && metrics.settling <= span;
+    settlingLine.style.display = settles ? "" : "none";
+    if (settles) {
+      const [px] = main.toPx(metrics.settling, 0);
+      setAttributes(settlingLine, { x1: px, x2: px, y1: main.top, y2: main.top + main.height });
+      settlingLine.dataset.t = metrics.settling;
+    }
+    const values = metrics === null ? Array(3).fill("computing…") : [
+      `${metrics.overshoot.toFixed(2)} %`,
+      metrics.peakTime === null || !oscillates ? "none" : eng(metrics.peakTime, "s"),
+      eng(metrics.settling, "s"),
+    ];
+    values.forEach((v, i) => { cells[METRIC_ROW + i].textContent = v; });
+  }
 
   function draw() {
     const p = Object.fromEntries(names.map((n) => [n, model.get(n)]));
@@ -103,7 +143,6 @@ function render({ model, el }) {
     const needed = timeWindow(wn, zeta, S.tolerance);
     if (!(span && needed <= span && span <= 3 * needed)) span = niceCeiling(needed);
     const { t, y } = simulate(sys, [1], [0, 0], span / (POINTS - 1), POINTS);
-    const metrics = stepMetrics(sys, [1], 0, poles, S.band);
     const color = S.colors[damping];
 
     const [scale, unit] = timeUnit(span);
@@ -121,22 +160,13 @@ function render({ model, el }) {
     response.setAttribute("stroke-dasharray",
       (S.dashes[damping] || []).map((d) => d * 1.33).join(" ") || "none");
     response.dataset.damping = damping;
-    const peakShown = (damping === "underdamped" || damping === "undamped")
-      && metrics.peakTime !== null && metrics.peakTime <= span;
-    peakMarker.style.display = peakShown ? "" : "none";
-    if (peakShown) {
-      const [px, py] = main.toPx(metrics.peakTime, metrics.peak);
-      peakMarker.setAttribute("transform", `translate(${px},${py})`);
-      Object.assign(peakMarker.dataset, { t: metrics.peakTime, y: metrics.peak });
-    }
-    const settles = Number.isFinite(metrics.settling) && metrics.settling <= span;
-    settlingLine.style.display = settles ? "" : "none";
-    if (settles) {
-      const [px] = main.toPx(metrics.settling, 0);
-      for (const [k, v] of Object.entries({ x1: px, x2: px, y1: main.top, y2: main.top + main.height })) {
-        settlingLine.setAttribute(k, v);
-      }
-      settlingLine.dataset.t = metrics.settling;
+    cancelMetrics();
+    const metricsOf = () => stepMetrics(sys, [1], 0, poles, S.band);
+    if (metricsGrid(poles, S.band).points <= LIVE_METRICS_SAMPLES) {
+      showMetrics(metricsOf(), damping, span);
+    } else {
+      showMetrics(null, damping, span);
+      cancelMetrics = whenIdle(() => { cancelMetrics = () => {}; showMetrics(metricsOf(), damping, span); });
     }
 
     // the s-plane inset, in rad/s, square, with the poles where they are
@@ -146,16 +176,16 @@ function render({ model, el }) {
     const reach = 1.15 * Math.max(...poles.map(([re, im]) => Math.max(Math.abs(re), Math.abs(im) / 0.65)));
     inset.setLimits([-reach, 0.3 * reach], [-0.65 * reach, 0.65 * reach], { format: compact,
       xticks: niceTicks(-reach, 0.3 * reach, 2), yticks: niceTicks(-0.65 * reach, 0.65 * reach, 2) });
-    axisLines.replaceChildren();
     const [ox, oy] = inset.toPx(0, 0);
-    svg("line", { x1: inset.left, x2: inset.left + inset.width, y1: oy, y2: oy }, axisLines);
-    svg("line", { x1: ox, x2: ox, y1: inset.top, y2: inset.top + inset.height }, axisLines);
-    poleMarks.replaceChildren();
-    for (const [re, im] of poles) {
+    setAttributes(axisLines.children[0], { x1: inset.left, x2: inset.left + inset.width, y1: oy, y2: oy });
+    setAttributes(axisLines.children[1], { x1: ox, x2: ox, y1: inset.top, y2: inset.top + inset.height });
+    while (poleMarks.children.length < poles.length) svg("path", {}, poleMarks);
+    while (poleMarks.children.length > poles.length) poleMarks.lastChild.remove();
+    poles.forEach(([re, im], i) => {
       const [px, py] = inset.toPx(re, im);
-      svg("path", { d: `M${px - 5},${py - 5}L${px + 5},${py + 5}M${px - 5},${py + 5}L${px + 5},${py - 5}`,
-        stroke: color, "data-re": re, "data-im": im }, poleMarks);
-    }
+      setAttributes(poleMarks.children[i], { stroke: color, "data-re": re, "data-im": im,
+        d: `M${px - 5},${py - 5}L${px + 5},${py + 5}M${px - 5},${py + 5}L${px + 5},${py - 5}` });
+    });
 
     // the panel
     const values = [
@@ -164,17 +194,13 @@ function render({ model, el }) {
       formatG(zeta, 4),
       damping,
       poles.map(formatPole).join("; "),
-      `${metrics.overshoot.toFixed(2)} %`,
-      metrics.peakTime === null || !(damping === "underdamped" || damping === "undamped")
-        ? "none" : eng(metrics.peakTime, "s"),
-      eng(metrics.settling, "s"),
     ];
     values.forEach((v, i) => { cells[i].textContent = v; });
     cells[3].style.color = color;
     cells[3].style.fontWeight = "bold";
     for (const n of names) {
       sliders[n].show(p[n]);
-      for (const slot of panel.querySelectorAll(`[data-value="${n}"]`)) slot.textContent = eng(p[n], units[n]);
+      for (const slot of slots[n]) slot.textContent = eng(p[n], units[n]);
     }
     const criticalR = PHYSICS.criticalR(p);
     const [low, high] = S.ranges.R;
@@ -196,7 +222,10 @@ function render({ model, el }) {
   poleToggle.addEventListener("click", () => set({ show_poles: !model.get("show_poles") }));
   for (const n of [...names, "show_poles"]) model.on(`change:${n}`, redraw);
   draw();
-  return () => { for (const n of [...names, "show_poles"]) model.off(`change:${n}`, redraw); };
+  return () => {
+    cancelMetrics();
+    for (const n of [...names, "show_poles"]) model.off(`change:${n}`, redraw);
+  };
 }
 
 export default { render };

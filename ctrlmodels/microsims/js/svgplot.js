@@ -11,6 +11,12 @@ function svg(tag, attrs = {}, parent = null, text = null) {
   return el;
 }
 
+// set each attribute of `values` on el (a view moves its elements, it does not remake them)
+function setAttributes(el, values) {
+  for (const [k, v] of Object.entries(values)) el.setAttribute(k, v);
+  return el;
+}
+
 function html(tag, attrs = {}, parent = null, text = null) {
   const el = document.createElement(tag);
   for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);

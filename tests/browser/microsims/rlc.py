@@ -19,14 +19,20 @@ POSITIONS = {n: round(math.log10(RANGES[n][1] / RANGES[n][0]) * STEPS_PER_DECADE
 RANDOM_POINTS = 200
 
 # one pass over many settings in the page; returns what it shows after each
+# (the step metrics of light damping are computed once the page is idle: waited for)
 OBSERVE_JS = """
-([root, settings]) => settings.map((setting) => {
+async ([root, settings]) => {
+ const seen = [];
+ for (const setting of settings) {
   const m = window.__microsim;
   for (const [name, position] of Object.entries(setting.slide || {})) m.slide(root, name, position);
   if (setting.click) m.click(root, setting.click);
+  const pending = root.dataset.metrics === "pending";
+  const waiting = m.cells(root).slice(-3);
+  while (root.dataset.metrics === "pending") await new Promise((done) => setTimeout(done, 5));
   const response = root.querySelector("path.response");
   const peak = root.querySelector("path.peak"), settling = root.querySelector("line.settling");
-  return {
+  seen.push({
     values: Object.fromEntries(["R", "L", "C"].map((n) => [n, Number(root.dataset[n])])),
     span: Number(root.dataset.span),
     curve: m.curve(response),
@@ -39,8 +45,11 @@ OBSERVE_JS = """
     peak: peak.style.display === "none" ? null : [Number(peak.dataset.t), Number(peak.dataset.y)],
     settling: settling.style.display === "none" ? null : Number(settling.dataset.t),
     critical_enabled: !root.querySelector('button[data-action="critical"]').disabled,
-  };
-})
+    pending, waiting,
+  });
+ }
+ return seen;
+}
 """
 
 
@@ -100,6 +109,11 @@ def check(page, root) -> int:
         if setting.get("click") == "critical" and observation["critical_enabled"]:
             assert observation["damping"] == "critically damped", observation["values"]
     assert seen[-1]["values"] == DEFAULTS, "Reset puts R, L and C back"
+    # the lightest damping (R low, L high, C low: ζ = 1.6e-4) waits for the idle page, and
+    # says so; the defaults (ζ = 0.16) are computed with the move
+    lightest = seen[settings.index({"slide": {"R": 0, "L": POSITIONS["L"], "C": 0}})]
+    assert lightest["pending"] and lightest["waiting"] == ["computing…"] * 3, lightest["values"]
+    assert not seen[-1]["pending"]
     check_keyboard_and_toggle(page, root)
     return len(seen)
 
