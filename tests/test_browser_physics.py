@@ -184,7 +184,7 @@ const log = [];
 const model = { values: {}, listeners: [],
   set(k, v) { this.values[k] = v; this.listeners.forEach((f) => f()); },
   save_changes() { log.push(["save", { ...this.values }]); } };
-const { set, redraw } = ownWrites(model, () => log.push(["draw"]), 50);
+const { set, redraw } = ownWrites(model, () => log.push(["draw"]), { pause: 50, settled: () => log.push(["settled"]) });
 model.listeners.push(redraw);
 const wait = (ms) => new Promise((done) => setTimeout(done, ms));
 for (const R of [1, 2, 3]) set({ R });
@@ -196,4 +196,5 @@ log.push(["paused"]);
 redraw();                                   // a change from the kernel
 output(log);
 """, None)
-    assert seen == [["draw"]] * 5 + [["paused?"], ["save", {"R": 5}], ["paused"], ["draw"]]
+    assert seen == [["draw"]] * 5 + [["paused?"], ["save", {"R": 5}], ["settled"], ["paused"],
+                                     ["draw"]]

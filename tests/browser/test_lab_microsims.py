@@ -20,6 +20,7 @@ import pytest
 import labdriver as lab_driver
 from browser import artifact
 from labdriver import microsim
+from microsims.common import check_announcement
 
 # each microsim notebook, and the module of tests/browser/microsims that checks it
 MICROSIMS = {"02-series-rlc.ipynb": "rlc", "04-mass-spring-damper.ipynb": "msd",
@@ -70,6 +71,7 @@ def test_microsim_in_jupyterlab(open_microsim, notebook, monkeypatch):
     checker = importlib.import_module(f"microsims.{MICROSIMS[notebook]}")
     monkeypatch.setattr(checker, "RANDOM_POINTS", LAB_RANDOM_POINTS)
     assert checker.check(page, sim) >= LAB_RANDOM_POINTS
+    check_announcement(page, sim)
     check_the_kernel_hears_of_the_moves(page, sim)
 
 

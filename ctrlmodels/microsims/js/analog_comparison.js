@@ -246,7 +246,7 @@ function render({ model, el }) {
     show(0);
   }
 
-  const { set, redraw } = ownWrites(model, () => draw());
+  const { set, redraw } = ownWrites(model, () => draw(), { settled: () => announce() });
   for (const n of ["wn", "zeta"]) sliders[n].input.addEventListener("input", () => set({ [n]: sliders[n].value() }));
   for (const [key, input] of Object.entries(radios)) {
     input.addEventListener("change", () => { if (input.checked) set({ analogy: key }); });
@@ -260,6 +260,7 @@ function render({ model, el }) {
   for (const n of traits) model.on(`change:${n}`, redraw);
   model.on("change:excitation", replay);
   draw();
+  const announce = readoutAnnouncer(root, table);    // once the moves pause
   return () => {
     player.stop();
     for (const n of traits) model.off(`change:${n}`, redraw);

@@ -399,7 +399,7 @@ function render({ model, el }) {
     root.dataset.playing = "false";
   }
 
-  const { set, redraw } = ownWrites(model, () => recompute());
+  const { set, redraw } = ownWrites(model, () => recompute(), { settled: () => announce() });
   for (const n of MOTOR_NAMES) sliders[n].input.addEventListener("input", () => set({ [n]: sliders[n].value() }));
   laButton.addEventListener("click", () => set({ include_La: !model.get("include_La") }));
   voltageButton.addEventListener("click", () => { set({ scenario: "voltage" }); play(0); });
@@ -417,6 +417,7 @@ function render({ model, el }) {
   for (const n of traits) model.on(`change:${n}`, redraw);
   pause();
   recompute();
+  const announce = readoutAnnouncer(root, table);    // once the moves pause
   return () => {
     pause();
     for (const n of traits) model.off(`change:${n}`, redraw);

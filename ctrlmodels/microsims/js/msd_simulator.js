@@ -180,7 +180,7 @@ function render({ model, el }) {
     player.play();
   }
 
-  const { set, redraw } = ownWrites(model, () => draw());
+  const { set, redraw } = ownWrites(model, () => draw(), { settled: () => announce() });
   for (const n of names) sliders[n].input.addEventListener("input", () => set({ [n]: sliders[n].value() }));
   stepButton.addEventListener("click", () => { set({ excitation: "step" }); play(); show(0); });
   impulseButton.addEventListener("click", () => { set({ excitation: "impulse" }); play(); show(0); });
@@ -194,6 +194,7 @@ function render({ model, el }) {
   model.on("change:excitation", replay);
   shownTime = Infinity;                 // a new view shows the whole motion's last frame
   draw();
+  const announce = readoutAnnouncer(root, table);    // once the moves pause
   return () => {
     player.stop();
     for (const n of names) model.off(`change:${n}`, redraw);

@@ -166,7 +166,11 @@ function render({ model, el }) {
       showMetrics(metricsOf(), damping, span);
     } else {
       showMetrics(null, damping, span);
-      cancelMetrics = whenIdle(() => { cancelMetrics = () => {}; showMetrics(metricsOf(), damping, span); });
+      cancelMetrics = whenIdle(() => {
+        cancelMetrics = () => {};
+        showMetrics(metricsOf(), damping, span);
+        announce();
+      });
     }
 
     // the s-plane inset, in rad/s, square, with the poles where they are
@@ -212,7 +216,7 @@ function render({ model, el }) {
     for (const n of names) root.dataset[n] = p[n];
   }
 
-  const { set, redraw } = ownWrites(model, () => draw());
+  const { set, redraw } = ownWrites(model, () => draw(), { settled: () => announce() });
   for (const n of names) sliders[n].input.addEventListener("input", () => set({ [n]: sliders[n].value() }));
   reset.addEventListener("click", () => set({ ...S.defaults }));
   critical.addEventListener("click", () => {
@@ -222,6 +226,7 @@ function render({ model, el }) {
   poleToggle.addEventListener("click", () => set({ show_poles: !model.get("show_poles") }));
   for (const n of [...names, "show_poles"]) model.on(`change:${n}`, redraw);
   draw();
+  const announce = readoutAnnouncer(root, table);    // once the moves pause
   return () => {
     cancelMetrics();
     for (const n of [...names, "show_poles"]) model.off(`change:${n}`, redraw);

@@ -40,11 +40,12 @@ function ownKeys(root) {
 // the view's own move a second time.
 const SYNC_PAUSE = 200;   // [ms]
 
-function ownWrites(model, draw, pause = SYNC_PAUSE) {
+function ownWrites(model, draw, { pause = SYNC_PAUSE, settled = () => {} } = {}) {
   let own = false, pending = null;
   const send = () => {
     pending = null;
     model.save_changes();
+    settled();
   };
   return {
     set(values) {
@@ -59,6 +60,25 @@ function ownWrites(model, draw, pause = SYNC_PAUSE) {
       pending = setTimeout(send, pause);
     },
     redraw() { if (!own) draw(); },
+  };
+}
+
+// A polite live region in root for screen readers: announce() puts there the rows of the
+// readouts table (label cell, value cell) that changed since it last spoke, as
+// "label: value. label: value." (a value still "computing…" waits for the next call).
+// The views call it once the moves pause, not on every move.
+const VISUALLY_HIDDEN = "position:absolute;width:1px;height:1px;overflow:hidden;"
+  + "clip-path:inset(50%);white-space:nowrap";
+function readoutAnnouncer(root, table) {
+  const region = html("div", { role: "status", "aria-live": "polite", class: "announce",
+    style: VISUALLY_HIDDEN }, root);
+  const rows = () => [...table.rows].map((tr) => [tr.cells[0].textContent, tr.cells[1].textContent]);
+  let said = rows();
+  return function announce() {
+    const now = rows(), changed = now.filter(([label, value], i) =>
+      value !== "computing…" && (said[i][0] !== label || said[i][1] !== value));
+    said = now.map((row, i) => (row[1] === "computing…" ? said[i] : row));
+    if (changed.length) region.textContent = changed.map(([l, v]) => `${l}: ${v}.`).join(" ");
   };
 }
 

@@ -90,3 +90,43 @@ def close_to_reference(shown, expected, full_scale: float, what: str) -> None:
     assert shown.shape == expected.shape, f"{what}: {shown.shape} points, expected {expected.shape}"
     error = np.max(np.abs(shown - expected)) if shown.size else 0.0
     assert error <= 1e-6 * full_scale, f"{what}: off by {error:.3g} (full scale {full_scale:g})"
+
+
+# one slider step, then what the live region says once the moves pause, with the readouts
+# as they were at that moment (a MutationObserver sees the region's text as it is set)
+_ANNOUNCE_JS = """
+async (root) => {
+  const rows = () => [...root.querySelectorAll("table.readouts tr")].map(
+    (tr) => [tr.cells[0].textContent, tr.cells[1].textContent]);
+  const region = root.querySelector('[role="status"]');
+  await new Promise((done) => setTimeout(done, 400));      // a pause of earlier moves
+  const before = rows(), said = region.textContent;
+  let spoken = null;
+  new MutationObserver(() => { spoken ??= { text: region.textContent, rows: rows() }; })
+    .observe(region, { childList: true, characterData: true, subtree: true });
+  const input = root.querySelector('input[type="range"]');
+  input.value = String(Number(input.value) + (Number(input.value) > Number(input.min) ? -1 : 1));
+  input.dispatchEvent(new Event("input", { bubbles: true }));
+  await new Promise((done) => setTimeout(done, 100));
+  const early = spoken;
+  for (let waited = 0; spoken === null && waited < 5000; waited += 20) {
+    await new Promise((done) => setTimeout(done, 20));
+  }
+  return { before, said, early, spoken, live: region.getAttribute("aria-live") };
+}
+"""
+
+
+def check_announcement(page, root) -> None:
+    """Screen readers hear the readouts that a move changed, once the moves pause: a
+    polite live region says "label: value. ..." of the rows that changed, and only then."""
+    seen = evaluate(page, _ANNOUNCE_JS, root.element_handle())
+    assert seen["live"] == "polite"
+    assert seen["early"] is None, f"spoke during the moves: {seen['early']}"
+    assert seen["spoken"] is not None, "nothing was announced after the move"
+    now = seen["spoken"]["rows"]
+    parts = [part + "." for part in seen["spoken"]["text"].removesuffix(".").split(". ")]
+    assert all(any(part == f"{label}: {value}." for label, value in now) for part in parts), parts
+    changed = [f"{label}: {value}." for (label, value), old in zip(now, seen["before"], strict=True)
+               if [label, value] != old]
+    assert changed and set(changed) <= set(parts), (changed, parts)
