@@ -176,7 +176,8 @@ def test_printed_motor_power_is_v_i_in_and_torque_times_speed_converted():
 
 def test_a_view_draws_every_move_and_tells_the_kernel_once_the_moves_pause():
     """``ownWrites``: each move sets the model and draws at once; the kernel hears of the
-    moves in one ``save_changes`` after they pause (not one message per move, which keeps
+    moves in one ``save_changes`` after they pause, then ``settled`` runs (the views
+    announce their readouts there) (not one message per move, which keeps
     JupyterLab's kernel indicator redrawing); the view's own change events draw nothing
     twice, a change from Python draws."""
     seen = library("""
@@ -184,7 +185,8 @@ const log = [];
 const model = { values: {}, listeners: [],
   set(k, v) { this.values[k] = v; this.listeners.forEach((f) => f()); },
   save_changes() { log.push(["save", { ...this.values }]); } };
-const { set, redraw } = ownWrites(model, () => log.push(["draw"]), { pause: 50, settled: () => log.push(["settled"]) });
+const { set, redraw } = ownWrites(model, () => log.push(["draw"]),
+  { pause: 50, settled: () => log.push(["settled"]) });
 model.listeners.push(redraw);
 const wait = (ms) => new Promise((done) => setTimeout(done, ms));
 for (const R of [1, 2, 3]) set({ R });
