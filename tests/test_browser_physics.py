@@ -176,10 +176,10 @@ def test_printed_motor_power_is_v_i_in_and_torque_times_speed_converted():
 
 def test_a_view_draws_every_move_and_tells_the_kernel_once_the_moves_pause():
     """``ownWrites``: each move sets the model and draws at once; the kernel hears of the
-    moves in one ``save_changes`` after they pause, then ``settled`` runs (the views
-    announce their readouts there) (not one message per move, which keeps
-    JupyterLab's kernel indicator redrawing); the view's own change events draw nothing
-    twice, a change from Python draws."""
+    moves in one ``save_changes`` after they pause (not one message per move, which keeps
+    JupyterLab's kernel indicator redrawing), and then ``settled`` runs (where the views
+    announce their readouts); the view's own change events draw nothing twice, a change
+    from Python draws."""
     seen = library("""
 const log = [];
 const model = { values: {}, listeners: [],
