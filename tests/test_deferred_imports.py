@@ -22,6 +22,7 @@ print(isinstance(rc.tf(), control.TransferFunction), float(rc.tf().den[0][0][-1]
 """
 
 
+@pytest.mark.integration     # a fresh Python: 2 s, left out of run.py test --quick
 def test_importing_the_package_loads_no_heavy_module_until_one_is_needed():
     lines = subprocess.run([sys.executable, "-c", PROBE], capture_output=True, text=True,
                            check=True).stdout.splitlines()
