@@ -17,8 +17,8 @@ def self_check() -> ExerciseSet:
     """Notebook 12: "Self-Check: Test Your Understanding" at the end of the chapter."""
     rc = RCCircuit(R=10e3, C=0.1e-6)
     msd = MassSpringDamper(m=2.0, b=4.0, k=50.0)
-    # The question gives Kt and Ke only; the other parameters (the chapter notebook's motor)
-    # do not enter the back-EMF.
+    # The question gives Kt and Ke only; the other parameters (notebook 08's motor) do not
+    # enter the back-EMF.
     motor = DCMotor(Ra=1.0, La=0.5e-3, Kt=0.05, Ke=0.05, J=1e-4, B=1e-5)
     omega = 100.0                                               # [rad/s]
     effect = motor.inductance_effect(warn=False)
@@ -101,7 +101,7 @@ def self_check() -> ExerciseSet:
             "neglect_La",
             "Why do we often neglect armature inductance when modeling DC motors?",
             Choice(fair if effect.fair else la_options[3], la_options, {
-                fair: f"For the chapter's motor τ_e = L_a/R_a = {tau_e * 1e3:.2g} ms against "
+                fair: f"For notebook 08's motor τ_e = L_a/R_a = {tau_e * 1e3:.2g} ms against "
                       f"τ_m = {tau_m * 1e3:.3g} ms: the speed responses with and without L_a "
                       f"differ by {100 * effect.step_error:.1f} % of the final speed.",
                 la_options[1]: f"Every winding has inductance (this motor: L_a = "

@@ -239,12 +239,14 @@ def pendulum_linearization() -> ExerciseSet:
             hint="ω_n = √(g/L) and T = 2π/ω_n."),
         Exercise(
             "validity",
-            "The exact period grows with the amplitude $\\theta_0$: "
+            "The exact period grows with the amplitude $\\theta_0$, to second order as "
             "$T \\approx T_0 (1 + \\theta_0^2/16)$ with $\\theta_0$ in radians. Up to what "
-            "amplitude, in degrees, does the small-angle period $T_0$ stay within 1 %?",
+            "amplitude, in degrees, does the small-angle period $T_0$ stay within 1 % of the "
+            "exact period? (The key is the exact period's limit; the series' answer is within "
+            "the tolerance.)",
             Numeric(Q(limit, "rad"), "°", rtol=0.02, alternatives={
                 "θ₀ = 16 × 0.01 rad (the square root missing)": math.degrees(16 * 0.01)}),
-            hint="Solve θ₀²/16 = 0.01, then convert radians to degrees."),
+            hint="With the series, solve θ₀²/16 = 0.01, then convert radians to degrees."),
         Exercise(
             "tf",
             "Write the linearized transfer function $\\Theta(s)/T(s)$ of the pendulum with "
