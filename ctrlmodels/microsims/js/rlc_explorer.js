@@ -5,7 +5,7 @@
 const POINTS = 801;                   // samples of the plotted response (as Python's)
 // Step metrics over more samples than this (light damping, which takes thousands of
 // periods to settle: up to 50 000 samples, 15 to 30 ms) wait until the page is idle, so
-// that a slider dragged there still draws every move; the readouts say so meanwhile.
+// that a slider dragged there still draws every move; the readouts say COMPUTING meanwhile.
 const LIVE_METRICS_SAMPLES = 10000;
 const METRIC_ROW = 5;                 // overshoot, peak time, settling time: the last rows
 const whenIdle = window.requestIdleCallback
@@ -126,7 +126,7 @@ function render({ model, el }) {
       setAttributes(settlingLine, { x1: px, x2: px, y1: main.top, y2: main.top + main.height });
       settlingLine.dataset.t = metrics.settling;
     }
-    const values = metrics === null ? Array(3).fill("computing…") : [
+    const values = metrics === null ? Array(3).fill(COMPUTING) : [
       `${metrics.overshoot.toFixed(2)} %`,
       metrics.peakTime === null || !oscillates ? "none" : eng(metrics.peakTime, "s"),
       eng(metrics.settling, "s"),

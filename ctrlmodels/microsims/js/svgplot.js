@@ -65,8 +65,9 @@ function ownWrites(model, draw, { pause = SYNC_PAUSE, settled = () => {} } = {})
 
 // A polite live region in root for screen readers: announce() puts there the rows of the
 // readouts table (label cell, value cell) that changed since it last spoke, as
-// "label: value. label: value." (a value still "computing…" waits for the next call).
+// "label: value. label: value." (a value still COMPUTING waits for the next call).
 // The views call it once the moves pause, not on every move.
+const COMPUTING = "computing…";       // a readout's text while its value is being computed
 const VISUALLY_HIDDEN = "position:absolute;width:1px;height:1px;overflow:hidden;"
   + "clip-path:inset(50%);white-space:nowrap";
 function readoutAnnouncer(root, table) {
@@ -76,8 +77,8 @@ function readoutAnnouncer(root, table) {
   let said = rows();
   return function announce() {
     const now = rows(), changed = now.filter(([label, value], i) =>
-      value !== "computing…" && (said[i][0] !== label || said[i][1] !== value));
-    said = now.map((row, i) => (row[1] === "computing…" ? said[i] : row));
+      value !== COMPUTING && (said[i][0] !== label || said[i][1] !== value));
+    said = now.map((row, i) => (row[1] === COMPUTING ? said[i] : row));
     if (changed.length) region.textContent = changed.map(([l, v]) => `${l}: ${v}.`).join(" ");
   };
 }
