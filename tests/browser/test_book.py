@@ -22,7 +22,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tools"))
 import browser as _browser  # noqa: E402
 import build_book  # noqa: E402
-from microsims.common import check_announcement  # noqa: E402
+from microsims.common import check_announcement, check_tab_order  # noqa: E402
 
 TOC = yaml.safe_load((ROOT / "book" / "_toc.yml").read_text())
 PAGES = [TOC["root"]] + [c["file"] for part in TOC["parts"] for c in part["chapters"]]
@@ -171,6 +171,7 @@ def test_microsim_is_live_in_the_page_without_a_kernel(open_page, path):
     points = checker.check(page, root.first)
     assert points >= 200, f"{path}: {points} settings compared"
     check_announcement(page, root.first)
+    check_tab_order(page, root.first)
     root.first.scroll_into_view_if_needed()
     root.first.screenshot(path=str(_browser.artifact(f"book-{path.split('/')[-1]}.png")))
     fallbacks = page.evaluate("() => [...document.querySelectorAll('noscript')]"

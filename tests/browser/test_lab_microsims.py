@@ -20,7 +20,7 @@ import pytest
 import labdriver as lab_driver
 from browser import artifact
 from labdriver import microsim
-from microsims.common import check_announcement
+from microsims.common import check_announcement, check_tab_order
 
 # each microsim notebook, and the module of tests/browser/microsims that checks it
 MICROSIMS = {"02-series-rlc.ipynb": "rlc", "04-mass-spring-damper.ipynb": "msd",
@@ -72,6 +72,7 @@ def test_microsim_in_jupyterlab(open_microsim, notebook, monkeypatch):
     monkeypatch.setattr(checker, "RANDOM_POINTS", LAB_RANDOM_POINTS)
     assert checker.check(page, sim) >= LAB_RANDOM_POINTS
     check_announcement(page, sim)
+    check_tab_order(page, sim)
     check_the_kernel_hears_of_the_moves(page, sim)
 
 

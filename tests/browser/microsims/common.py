@@ -130,3 +130,36 @@ def check_announcement(page, root) -> None:
     changed = [f"{label}: {value}." for (label, value), old in zip(now, seen["before"], strict=True)
                if [label, value] != old]
     assert changed and set(changed) <= set(parts), (changed, parts)
+
+
+# the microsim's controls in the order Tab should reach them: every input and button in the
+# page's order (a native control taken out of the Tab order fails), the hidden and the
+# disabled left out, and of each radio group only its checked button
+_TAB_STOPS_JS = """
+(root) => {
+  const all = [...root.querySelectorAll("input, button, select, textarea, [tabindex]")];
+  const native = (el) => el.matches("input, button, select, textarea");
+  const stops = all.filter((el) => !el.disabled && el.getClientRects().length
+    && (native(el) || el.tabIndex >= 0) && !(el.type === "radio" && !el.checked));
+  stops.forEach((el, i) => { el.dataset.tabStop = String(i); });
+  stops[0].focus();
+  return stops.length;
+}
+"""
+
+
+def check_tab_order(page, root) -> None:
+    """Tab walks the microsim's controls once each, in the order they are on the page, and
+    Shift+Tab walks back: every control is reachable without a mouse."""
+    count = root.evaluate(_TAB_STOPS_JS)
+    focused = "() => document.activeElement?.dataset?.tabStop ?? null"
+    seen = [page.evaluate(focused)]
+    for _ in range(count - 1):
+        page.keyboard.press("Tab")
+        seen.append(page.evaluate(focused))
+    assert seen == [str(i) for i in range(count)], f"Tab reached {seen} of {count} controls"
+    back = []
+    for _ in range(count - 1):
+        page.keyboard.press("Shift+Tab")
+        back.append(page.evaluate(focused))
+    assert back == [str(i) for i in reversed(range(count - 1))], f"Shift+Tab reached {back}"
