@@ -29,7 +29,9 @@ async ([root, settings]) => {
   if (setting.click) m.click(root, setting.click);
   const pending = root.dataset.metrics === "pending";
   const waiting = m.cells(root).slice(-3);
-  while (root.dataset.metrics === "pending") await new Promise((done) => setTimeout(done, 5));
+  for (let waited = 0; root.dataset.metrics === "pending" && waited < 5000; waited += 5) {
+    await new Promise((done) => setTimeout(done, 5));       // (a view that never finishes
+  }                                                          // fails on its cells, not hangs)
   const response = root.querySelector("path.response");
   const peak = root.querySelector("path.peak"), settling = root.querySelector("line.settling");
   seen.push({
