@@ -34,8 +34,9 @@ pytestmark = pytest.mark.integration   # runs kernels: not in run.py test --quic
 SOURCE = ROOT / "instructor" / "sources" / "01-circuits-and-mechanics.ipynb"
 # a cell importing ctrlmodels takes 1.4 s on a quiet machine, the solution's 25 cells 2 s:
 # the limits leave ten times that for a loaded one, and bound the runaways' share of the
-# batch (the loop and the stubborn loop run to them)
-TIMEOUT, CELL_TIMEOUT, JOBS = 20, 10, 2
+# batch (the loop and the stubborn loop run to them). Three at once on two cores: the
+# stubborn loop and a daemon's submission only wait, and waiting slots would idle the batch
+TIMEOUT, CELL_TIMEOUT, JOBS = 20, 10, 3
 CHECK_TIMEOUT = 5   # the right answers' checks take well under 1 s
 ISOLATED = os.geteuid() == 0 or shutil.which("bwrap") is not None
 BWRAP = shutil.which("bwrap") is not None
@@ -225,9 +226,11 @@ tau = 0.001
         "solution.ipynb": solution,
         "wrong-zeta.ipynb": with_answer(solution, "zeta", "zeta = b / (2 * k * m)"),
         "loop.ipynb": notebook("tau = 0.001", "while True:\n    pass", "wn = 5.0"),
+        # a CPU hog above; this one ignores the interrupt and waits, to the batch's time
+        # limit (as a hog it would take 20 s of CPU from a test run that has none to spare)
         "stubborn-loop.ipynb": notebook(
-            "tau = 0.001", "import signal\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\n"
-            "while True:\n    pass", "wn = 5.0"),
+            "tau = 0.001", "import signal, time\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\n"
+            "while True:\n    time.sleep(0.1)", "wn = 5.0"),
         "memory.ipynb": notebook("tau = 0.001", "hog = []\nwhile True:\n"
                                  "    hog.append(bytearray(100_000_000))", "wn = 5.0"),
         "os-exit.ipynb": notebook("tau = 0.001", "import os\nos._exit(1)", "wn = 5.0"),
