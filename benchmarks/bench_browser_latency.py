@@ -137,9 +137,26 @@ def taken(page, start: int) -> dict[str, list[float]]:
                          " handler: window.__latency.handler.slice(s)})", start)
 
 
-def microsim_moves(page, moves: int) -> dict[str, list[float]]:
-    """One-step, five-step and drag moves of the first slider of the page's microsim."""
-    root = page.locator(".microsim").first
+# The page's own floor: beside the microsim, a bare range input whose input handler writes
+# its value into one text node, the least a view can do (keeping its keys from JupyterLab's
+# shortcuts, as the views do: ownKeys in js/svgplot.js). Its moves cost what the page
+# (JupyterLab, the website's theme) and the browser take for any input, with no view at all.
+FLOOR = """() => {
+  const box = document.createElement('div');
+  box.className = 'microsim latency-floor';
+  box.setAttribute('data-lm-suppress-shortcuts', 'true');
+  box.addEventListener('keydown', (event) => event.stopPropagation());
+  box.innerHTML = '<input type="range" min="0" max="150" value="75"><span>75</span>';
+  const [input, out] = box.children;
+  input.addEventListener('input', () => { out.textContent = input.value; });
+  document.querySelector('.microsim').after(box);
+}"""
+
+
+def microsim_moves(page, moves: int, selector: str = ".microsim") -> dict[str, list[float]]:
+    """One-step, five-step and drag moves of the first slider of the page's microsim
+    (``selector``: its root)."""
+    root = page.locator(selector).first
     root.scroll_into_view_if_needed()
     slider = root.locator("input[type=range]").first
     result = {}
@@ -189,6 +206,20 @@ def baseline_moves(page, moves: int) -> dict[str, list[float]]:
     return result
 
 
+def floor(page, results: dict, where: str, moves: int) -> None:
+    """Add the moves of a bare input beside the page's microsim (``FLOOR``) to the
+    floor of ``where``, over every microsim page."""
+    page.evaluate(FLOOR)
+    measured = microsim_moves(page, moves, ".latency-floor")
+    pooled = results.setdefault(f"{FLOOR_TITLE} ({where})", {})
+    for kind, times in measured.items():
+        for key, values in times.items():
+            pooled.setdefault(kind, {}).setdefault(key, []).extend(values)
+
+
+FLOOR_TITLE = "floor: a bare input, no view"
+
+
 class _Quiet(http.server.SimpleHTTPRequestHandler):
     def log_message(self, *args):
         pass
@@ -221,6 +252,7 @@ def run(moves: int) -> dict:
                 page.add_init_script(PROBE)
                 labdriver.open_and_run(page, lab, f"{name}.ipynb")
                 results[f"{title} (JupyterLab)"] = microsim_moves(page, moves)
+                floor(page, results, "JupyterLab", moves)
                 page.close()
                 labdriver.shutdown_kernels(lab)
                 page = b.new_page(viewport={"width": 1400, "height": 1200})
@@ -228,6 +260,7 @@ def run(moves: int) -> dict:
                 page.goto(f"{site}/notebooks/{name}.html")
                 page.locator(".microsim").first.wait_for(timeout=60_000)
                 results[f"{title} (website)"] = microsim_moves(page, moves)
+                floor(page, results, "website", moves)
                 page.close()
     finally:
         server.shutdown()
@@ -249,10 +282,10 @@ def report(results: dict) -> bool:
             reference = base.get(kind, base["five steps"])
             ratio = reference / median
             handler = f"{np.median(times['handler']):.1f}" if "handler" in times else ""
+            microsim = "baseline" not in title and title != FLOOR_TITLE
             print(f"| {title} | {where.rstrip(')')} | {kind} | {median:.1f} | {p90:.1f} | "
-                  f"{len(values)} | {'' if 'baseline' in title else f'{ratio:.1f}×'} "
-                  f"| {handler} |")
-            if "baseline" not in title:
+                  f"{len(values)} | {f'{ratio:.1f}×' if microsim else ''} | {handler} |")
+            if microsim:
                 met &= (median <= TARGET["median"] and p90 <= TARGET["p90"]
                         and ratio >= TARGET["ratio"])
     print(f"(drag compared with the baseline's five-step moves; handler: from the input to "
