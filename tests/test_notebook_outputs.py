@@ -23,13 +23,14 @@ def run_nbval(path: Path) -> subprocess.CompletedProcess:
 
 def test_a_changed_stored_number_fails_nbval(tmp_path):
     nb = nbformat.read(NOTEBOOK, as_version=4)
-    changed = 0
-    for cell in nb.cells:
+    changed = []
+    for index, cell in enumerate(nb.cells):
         for output in cell.get("outputs", []):
             if output.get("output_type") == "stream" and "tau = 1.000 ms" in output.text:
                 output.text = output.text.replace("tau = 1.000 ms", "tau = 1.001 ms")
-                changed += 1
+                changed.append(index)
     assert changed, "the notebook no longer prints tau = 1.000 ms; update this test"
+    del nb.cells[changed[0] + 1:]    # the lesson up to the changed number: nbval runs no more
     copy = tmp_path / NOTEBOOK.name
     nbformat.write(nb, copy)
     result = run_nbval(copy)
