@@ -17,6 +17,9 @@ python-control and draws a new matplotlib figure through the inline backend, in
 JupyterLab; timed from the arrow key (one step) or Page Up / Page Down (five steps,
 noUiSlider's page multiplier) on its slider to the frame after the new ``<img>`` decoded.
 
+Beside each microsim it also moves a bare range input that writes one text node (the
+page's floor: what any input costs there with no view at all).
+
 Prints median, 90th percentile and n for every microsim, place and kind of move, the
 ratio baseline median / microsim median, and whether the targets of issue 14 are met
 (median <= 20 ms, p90 <= 33 ms, >= 6x faster than the baseline).  Needs chromium.
