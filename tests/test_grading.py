@@ -32,10 +32,11 @@ from instructor import assign, grade, sandbox, source  # noqa: E402
 pytestmark = pytest.mark.integration   # runs kernels: not in run.py test --quick
 
 SOURCE = ROOT / "instructor" / "sources" / "01-circuits-and-mechanics.ipynb"
-# a cell importing ctrlmodels takes 1.4 s on a quiet machine, the solution's 25 cells 2 s:
-# the limits leave ten times that for a loaded one, and bound the runaways' share of the
-# batch (the loop and the stubborn loop run to them). Three at once on two cores: the
-# stubborn loop and a daemon's submission only wait, and waiting slots would idle the batch
+# a cell importing ctrlmodels takes 0.4 s on a quiet machine, the solution's run (its
+# kernel's start and 25 cells) 2 s: the limits leave ten times that for a loaded one, and
+# bound the runaways' share of the batch (the loop and the stubborn loop run to them).
+# Three at once on two cores: the stubborn loop and odd-name.ipynb (5 s) only wait, and
+# their slots would otherwise idle the batch
 TIMEOUT, CELL_TIMEOUT, JOBS = 20, 10, 3
 CHECK_TIMEOUT = 5   # the right answers' checks take well under 1 s
 ISOLATED = os.geteuid() == 0 or shutil.which("bwrap") is not None
