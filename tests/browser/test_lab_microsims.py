@@ -62,6 +62,22 @@ def open_microsim(lab, browser):
 
 LAB_RANDOM_POINTS = 30   # the website's test compares 200 random settings; the view is the same
 
+# one question of each notebook's self-check quiz: words of its prompt, a wrong answer, the
+# right one (hand-worked), and whether it has a worked solution (that the first answer opens)
+QUIZ = {
+    # parallel RLC: ζ = (1/(2R))·√(L/C) = (1/400)·√(0.1/1e-5) = 0.25
+    "02-series-rlc.ipynb": ("L = 0.1 H, R = 200 Ω and C = 10 µF", "2.5", "0.25", True),
+    # ωn = √(k/m) = √(200 / 0.5) = 20 rad/s
+    "04-mass-spring-damper.ipynb": ("m = 0.5 kg, b = 10 N·s/m and k = 200 N/m", "200", "20",
+                                    False),
+    # ωm = Kt V / (Ra Bm + Kt Ke) = 0.6 / 0.00252 = 238.1 rad/s, the load ωm/4 = 59.52 rad/s
+    # = 568.4 rpm; 2273.6 rpm is the motor's own speed
+    "08-dc-motors.ipynb": ("how fast does the load turn in steady state at 12 V", "2273.6",
+                           "568.4", True),
+    # the spring is 1/C: C = 1/k = 1/200 F = 5 mF
+    "11-analogous-systems.ipynb": ("a spring of k = 200 N/m", "200", "5", False),
+}
+
 
 @pytest.mark.parametrize("notebook", MICROSIMS)
 def test_microsim_in_jupyterlab(open_microsim, notebook, monkeypatch):
@@ -74,6 +90,30 @@ def test_microsim_in_jupyterlab(open_microsim, notebook, monkeypatch):
     check_announcement(page, sim)
     check_tab_order(page, sim)
     check_the_kernel_hears_of_the_moves(page, sim)
+    check_the_quiz_answers(page, *QUIZ[notebook])
+
+
+def check_the_quiz_answers(page, words: str, wrong: str, right: str, worked: bool) -> None:
+    """The notebook's self-check quiz works in JupyterLab as on the website: the hint
+    opens on request, a wrong answer is told so (and opens the worked solution, if the
+    question has one), the right one is told correct."""
+    quiz = page.locator(".Quiz").filter(has_text=words)
+    assert quiz.count() == 1, f"{quiz.count()} quiz questions say {words!r}"
+    solution, hint = quiz.locator(".ctrlmodels-solution"), quiz.locator(".ctrlmodels-hint")
+    assert solution.count() == int(worked)
+    quiz.scroll_into_view_if_needed()
+    assert not solution.is_visible()
+    hint.locator("summary").click()
+    assert hint.evaluate("d => d.open")
+    field, feedback = quiz.locator("input.Input-text"), quiz.locator(".Feedback")
+    field.fill(wrong)
+    field.press("Enter")
+    assert feedback.inner_text().strip() and "Correct" not in feedback.inner_text()
+    if worked:
+        solution.wait_for(state="visible", timeout=5000)
+    field.fill(right)
+    field.press("Enter")
+    assert "Correct" in feedback.inner_text(), feedback.inner_text()
 
 
 # what the kernel's live microsims hold: their parameters' values, by name
