@@ -154,6 +154,7 @@ FLOOR = """() => {
   input.addEventListener('input', () => { out.textContent = input.value; });
   document.querySelector('.microsim').after(box);
 }"""
+FLOOR_TITLE = "floor: a bare input, no view"     # its rows in the report, per place
 
 
 def microsim_moves(page, moves: int, selector: str = ".microsim") -> dict[str, list[float]]:
@@ -219,8 +220,6 @@ def floor(page, results: dict, where: str, moves: int) -> None:
         for key, values in times.items():
             pooled.setdefault(kind, {}).setdefault(key, []).extend(values)
 
-
-FLOOR_TITLE = "floor: a bare input, no view"
 
 
 class _Quiet(http.server.SimpleHTTPRequestHandler):
