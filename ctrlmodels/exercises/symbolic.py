@@ -10,6 +10,7 @@ nothing but arithmetic on sympy objects is ever evaluated.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import io
 import keyword
 import tokenize
@@ -157,6 +158,14 @@ def _nonzero_somewhere(expr) -> bool:
     return False
 
 
+def _lowest_terms(expr):
+    """``expr`` over one denominator in lowest terms, as sympy's ``cancel`` gives it; only an
+    expression that is not a rational function (a root, an exponential) is then simplified,
+    since ``simplify`` takes 10 to 100 ms where ``cancel`` has nothing left to do."""
+    cancelled = sympy.cancel(sympy.together(expr))
+    return cancelled if cancelled.is_rational_function() else sympy.simplify(cancelled)
+
+
 def _same(a, b) -> bool:
     """Whether two expressions are equal for all values of their symbols."""
     difference = a - b
@@ -238,6 +247,11 @@ class Symbolic:
         """The expected expression."""
         return self.expected
 
+    @functools.cached_property
+    def _expected_fraction(self) -> tuple[sympy.Expr, sympy.Expr]:
+        """The expected expression's numerator and denominator, in lowest terms."""
+        return sympy.fraction(sympy.cancel(sympy.together(self.expected)))
+
     @property
     def key_text(self) -> str:
         """The expected expression as text, for an answer key."""
@@ -312,14 +326,14 @@ class Symbolic:
         notes = []
         missing = sorted(x.name for x in self.expected.free_symbols - expr.free_symbols)
         if expr != 0:
-            ratio = sympy.simplify(sympy.cancel(sympy.together(self.expected / expr)))
+            ratio = _lowest_terms(self.expected / expr)
             monomial = not any(isinstance(part, sympy.Add)
                                for part in sympy.preorder_traversal(ratio))
             if monomial and not ratio.has(s):
                 return (f"{shown} is missing a factor of {sympy.sstr(ratio)}: the expected "
                         "expression is that times yours.")
         num_a, den_a = sympy.fraction(sympy.cancel(sympy.together(expr)))
-        num_e, den_e = sympy.fraction(sympy.cancel(sympy.together(self.expected)))
+        num_e, den_e = self._expected_fraction
         if self.expected.has(s) and not expr.has(s):
             notes.append(f"it does not contain {self.variable}, so it has no dynamics")
         elif not sympy.cancel(den_a / den_e).has(s):
