@@ -248,7 +248,7 @@ def state_space(laws: Laws, outputs: tuple[str, ...]):
 def monic_coefficients(expr, variable=s):
     """Numerator and denominator coefficients of a rational ``expr``, denominator monic,
     each a rational function of the parameters in lowest terms by sympy's ``cancel``
-    (``simplify`` gives the same values in about five times as long)."""
+    (``simplify`` gives equal ones in 2.5 times as long: ``benchmarks/bench_derivation.py``)."""
     num, den = sympy.fraction(sympy.cancel(expr))
     num, den = sympy.Poly(num, variable), sympy.Poly(den, variable)
     lead = den.LC()
