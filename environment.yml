@@ -136,7 +136,7 @@ dependencies:
       - "rpds-py==2026.9.1"
       - "ruff==0.17.7"
       - "schemdraw==0.23"
-      - "scipy==1.17.1"
+      - "scipy==1.16.3"
       - "send2trash==2.2.0"
       - "setuptools==84.2.1"
       - "six==1.17.0"
