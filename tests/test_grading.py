@@ -36,7 +36,9 @@ SOURCE = ROOT / "instructor" / "sources" / "01-circuits-and-mechanics.ipynb"
 # kernel's start and 25 cells) 2 s: the limits leave ten times that for a loaded one, and
 # bound the runaways' share of the batch (the loop and the stubborn loop run to them).
 # Three at once on two cores: the stubborn loop and odd-name.ipynb (5 s) only wait, and
-# their slots would otherwise idle the batch
+# their slots would otherwise idle the batch. The loops' names sort them to the front of
+# the batch (the grader takes the files in the order of their paths), so that the rest
+# runs beside them: 42 s for the batch when the stubborn loop came 22nd of 29
 TIMEOUT, CELL_TIMEOUT, JOBS = 20, 10, 3
 CHECK_TIMEOUT = 5   # the right answers' checks take well under 1 s
 ISOLATED = os.geteuid() == 0 or shutil.which("bwrap") is not None
@@ -226,10 +228,10 @@ tau = 0.001
     return {
         "solution.ipynb": solution,
         "wrong-zeta.ipynb": with_answer(solution, "zeta", "zeta = b / (2 * k * m)"),
-        "loop.ipynb": notebook("tau = 0.001", "while True:\n    pass", "wn = 5.0"),
+        "0-loop.ipynb": notebook("tau = 0.001", "while True:\n    pass", "wn = 5.0"),
         # a CPU hog above; this one ignores the interrupt and waits, to the batch's time
         # limit (as a hog it would take 20 s of CPU from a test run that has none to spare)
-        "stubborn-loop.ipynb": notebook(
+        "0-stubborn-loop.ipynb": notebook(
             "tau = 0.001", "import signal, time\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\n"
             "while True:\n    time.sleep(0.1)", "wn = 5.0"),
         "memory.ipynb": notebook("tau = 0.001", "hog = []\nwhile True:\n"
@@ -421,11 +423,11 @@ def test_a_planted_wrong_answer_loses_exactly_its_points(graded):
 
 
 @pytest.mark.parametrize("file, status, words", [
-    ("loop.ipynb", "error", f"ran past {CELL_TIMEOUT} s"),
+    ("0-loop.ipynb", "error", f"ran past {CELL_TIMEOUT} s"),
     # cell 2 ignores the interrupt: the limit is reached in it, or, when nbclient gave it up
     # after its cell timeout, in cell 3, which waits for the busy kernel; either way the
     # reason names cell 2 as the one that ran away
-    ("stubborn-loop.ipynb", "timeout",
+    ("0-stubborn-loop.ipynb", "timeout",
      rf"time limit of {TIMEOUT} s reached in cell "
      rf"(2|3; cell 2: Timeout: ran past {CELL_TIMEOUT} s)"),
     ("memory.ipynb", "error", "MemoryError"),
@@ -441,7 +443,7 @@ def test_a_runaway_submission_is_scored_on_what_it_answered_before(graded, file,
 
 
 def test_a_cell_after_an_interrupted_loop_or_a_memory_error_still_counts(graded):
-    assert graded["rows"]["loop.ipynb"]["wn"] == "2"
+    assert graded["rows"]["0-loop.ipynb"]["wn"] == "2"
     assert graded["rows"]["memory.ipynb"]["wn"] == "2"
     assert graded["rows"]["sys-exit.ipynb"]["wn"] == "2"
     assert graded["rows"]["os-exit.ipynb"]["wn"] == "0"
