@@ -211,9 +211,13 @@ class Sandbox:
         raise SandboxError(f"found only {len(ids)} free user ids from {FIRST_UID}")
 
     def _probe(self) -> bool:
-        """Whether the sandbox user can run the interpreter with nbclient and ipykernel."""
+        """Whether the sandbox user can run the interpreter and read nbclient and ipykernel
+        with it (finding and reading their first files, not importing them: that took
+        0.35 s more per grading run, for the same answer where a folder is closed to the
+        user, as a pyenv under /root is)."""
         code = "import site, sys; [site.addsitedir(d) for d in sys.argv[1:]]; " \
-               "import nbclient, ipykernel"
+               "from importlib.util import find_spec; [open(find_spec(n).origin, 'rb').close() " \
+               "for n in ('nbclient', 'ipykernel', 'jupyter_client', 'zmq')]"
         home = Path(tempfile.mkdtemp(dir=self.base))
         uid = self.slots.queue[0]
         try:
