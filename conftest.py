@@ -1,13 +1,15 @@
-"""The test run: one folder of solved derivations for all of it, and the distribution of
-tests over cores (pytest-xdist, ``--dist loadgroup``, as run.py runs it), and what
-``--quick`` leaves uncollected.
+"""The test run: one folder of solved derivations and one of pint's parsed units for all
+of it, the distribution of tests over cores (pytest-xdist, ``--dist loadgroup``, as
+run.py runs it), and what ``--quick`` leaves uncollected.
 
 Every process of the run (xdist workers, nbval's kernels,
 the subprocesses tests start) inherits $CTRLMODELS_DERIVATION_CACHE, a private folder
 (``.venv/derivation-cache`` in run.py's environment, kept between runs; otherwise a
 temporary one), so each model's laws are solved by sympy once
 (``ctrlmodels.derivation.stored``); graded submissions do not see it (the sandbox
-gives them an environment of their own).
+gives them an environment of their own). $CTRLMODELS_UNIT_CACHE (``.venv/unit-cache``)
+holds pint's cache of its unit registry, filled here before any worker starts; a
+graded submission gets a copy of it (``instructor/sandbox.py``).
 
 Tests are spread in batches of up to ``BATCH`` neighbours of one module, except what
 must run whole on one worker, which is one group:
@@ -34,6 +36,7 @@ from pathlib import Path
 import pytest
 
 from ctrlmodels.derivation import CACHE_VARIABLE
+from ctrlmodels.exercises._units import UNIT_CACHE_VARIABLE, warm_unit_cache
 
 SHARED_SCOPES = ("module", "package", "session")
 BATCH = 40      # tests of one module per group where no fixture binds them together
@@ -59,19 +62,30 @@ def pytest_collection_modifyitems(items):
             item.add_marker(pytest.mark.xdist_group(f"{item.path.stem}:{batch}"))
 
 
-def pytest_configure(config):
-    if hasattr(config, "workerinput") or os.environ.get(CACHE_VARIABLE):
-        return      # an xdist worker (it inherits the folder), or the caller chose one
+def _private_folder(config, variable: str, name: str) -> Path | None:
+    """The folder for ``$variable``, set for this process and those it starts: ``.venv/name``
+    in run.py's environment (kept from run to run: the caches' keys name what they hold),
+    otherwise a temporary one; None in an xdist worker (it inherits the folder) or where
+    the caller set the variable."""
+    if hasattr(config, "workerinput") or os.environ.get(variable):
+        return None
     venv = Path(config.rootpath) / ".venv"
     if Path(sys.prefix).resolve() == venv.resolve():
-        # run.py's environment: kept from run to run (the keys name the sources and sympy)
-        folder = venv / "derivation-cache"
+        folder = venv / name
         folder.mkdir(mode=0o700, exist_ok=True)
     else:
-        folder = Path(tempfile.mkdtemp(prefix="ctrlmodels-derivations-"))    # mode 700
+        folder = Path(tempfile.mkdtemp(prefix=f"ctrlmodels-{name}-"))    # mode 700
         config.add_cleanup(lambda: shutil.rmtree(folder, ignore_errors=True))
-    os.environ[CACHE_VARIABLE] = str(folder)
-    config.add_cleanup(lambda: os.environ.pop(CACHE_VARIABLE, None))
+    os.environ[variable] = str(folder)
+    config.add_cleanup(lambda: os.environ.pop(variable, None))
+    return folder
+
+
+def pytest_configure(config):
+    _private_folder(config, CACHE_VARIABLE, "derivation-cache")
+    units = _private_folder(config, UNIT_CACHE_VARIABLE, "unit-cache")
+    if units is not None:
+        warm_unit_cache(units)    # before the workers and kernels that read it start
 
 
 WHOLE_MODULE_INTEGRATION = "pytestmark = pytest.mark.integration"

@@ -25,12 +25,13 @@ import functools
 import hashlib
 import os
 import pickle
-import stat
 import tempfile
 from pathlib import Path
 
 import numpy as np
 import sympy
+
+from ._private import private_folder
 
 t = sympy.Symbol("t", nonnegative=True)
 s = sympy.Symbol("s")
@@ -79,20 +80,8 @@ def _canonical(value) -> str:
 
 
 def _cache_folder() -> Path | None:
-    """The folder $CTRLMODELS_DERIVATION_CACHE names, or None when it is unset.
-
-    Raises ValueError if the folder is not this user's own, or others can write to it:
-    it holds pickles, which run code when loaded."""
-    name = os.environ.get(CACHE_VARIABLE)
-    if not name:
-        return None
-    folder = Path(name)
-    info = folder.stat()
-    if not stat.S_ISDIR(info.st_mode) or info.st_uid != os.geteuid() \
-            or info.st_mode & (stat.S_IWGRP | stat.S_IWOTH):
-        raise ValueError(f"{CACHE_VARIABLE}={name!r} must be a folder owned by this user "
-                         "that no one else can write to")
-    return folder
+    """The folder $CTRLMODELS_DERIVATION_CACHE names (see :func:`private_folder`)."""
+    return private_folder(CACHE_VARIABLE)
 
 
 def stored(function):

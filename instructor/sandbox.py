@@ -31,7 +31,11 @@ import tempfile
 import time
 from pathlib import Path
 
+from ctrlmodels._private import private_folder
+from ctrlmodels.exercises._units import UNIT_CACHE_VARIABLE, warm_unit_cache
+
 RUNNER = (Path(__file__).with_name("_runner.py")).read_text(encoding="utf-8")
+UNIT_CACHE = ".unit-cache"   # in a run's home: its copy of the grader's pint cache
 FIRST_UID = 61000            # per-slot user ids are taken from here up, if no account uses them
 MAX_SUBMISSION = 20 * 2**20  # bytes
 MAX_OUTPUT = 64 * 2**20      # bytes a submission may write to any one file
@@ -144,6 +148,12 @@ class Sandbox:
     bwrap_path = "bwrap"   # __init__ sets the one found; a Sandbox made without it uses PATH's
 
     def __init__(self, jobs: int, use_bwrap: bool | None = None):
+        # the grader's pint cache (a folder of pickles of its own), which each run gets a
+        # copy of: its kernel builds the unit registry in 0.03 s instead of 0.2 s
+        try:
+            self.unit_cache = private_folder(UNIT_CACHE_VARIABLE)
+        except ValueError as exc:
+            raise SandboxError(str(exc)) from None
         self.isolated = os.geteuid() == 0
         self._locks = []
         self.slots: queue.Queue = queue.Queue()
@@ -163,6 +173,9 @@ class Sandbox:
         for self.bwrap in tries:   # the first setup that works
             for self.python, self.sites in _interpreters():
                 if self._probe():
+                    if self.unit_cache is not None:
+                        warm_unit_cache(self.unit_cache, self.python, self.sites,
+                                        self.python_version)
                     return
         self.close()
         if use_bwrap:
@@ -217,7 +230,8 @@ class Sandbox:
         user, as a pyenv under /root is)."""
         code = "import site, sys; [site.addsitedir(d) for d in sys.argv[1:]]; " \
                "from importlib.util import find_spec; [open(find_spec(n).origin, 'rb').close() " \
-               "for n in ('nbclient', 'ipykernel', 'jupyter_client', 'zmq')]"
+               "for n in ('nbclient', 'ipykernel', 'jupyter_client', 'zmq')]; " \
+               "import platform; print(platform.python_version())"
         home = Path(tempfile.mkdtemp(dir=self.base))
         uid = self.slots.queue[0]
         try:
@@ -231,6 +245,7 @@ class Sandbox:
                 said = result.stderr.decode("utf-8", "replace").strip().splitlines()[-1:]
                 self._probe_error = (said[0][:200] if said else
                                      f"{self.bwrap_path} exited with status {result.returncode}")
+            self.python_version = result.stdout.decode("ascii", "replace").strip()
             return result.returncode == 0
         except (OSError, subprocess.SubprocessError) as exc:
             self._probe_error = f"{type(exc).__name__}: {exc}"[:200]
@@ -269,7 +284,9 @@ class Sandbox:
                 "JUPYTER_RUNTIME_DIR": str(home / ".jupyter-runtime"),
                 "JUPYTER_PLATFORM_DIRS": "1", "PYDEVD_DISABLE_FILE_VALIDATION": "1",
                 "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
-                "MALLOC_ARENA_MAX": "2"}
+                "MALLOC_ARENA_MAX": "2",
+                **({UNIT_CACHE_VARIABLE: str(home / UNIT_CACHE)}
+                   if (home / UNIT_CACHE).is_dir() else {})}
 
     def _wrap(self, home: Path) -> list[str]:
         """The bubblewrap command line that runs a program with only ``home`` writable."""
@@ -326,9 +343,11 @@ class Sandbox:
             problem = _copy_submission(notebook, home / "submission.ipynb")
             if problem:
                 return Run({}, [{"event": "invalid", "reason": problem}])
+            if self.unit_cache is not None:   # a copy: what the run does to it, it does to itself
+                shutil.copytree(self.unit_cache, home / UNIT_CACHE)
             if uid is not None:
-                for path in (home, home / "submission.ipynb"):
-                    os.chown(path, uid, uid)
+                for path in (home, *home.rglob("*")):
+                    os.chown(path, uid, uid, follow_symlinks=False)
             config = {"nonce": nonce, "names": names, "cell_timeout": limits.per_cell,
                       "memory": limits.memory, "max_file": MAX_OUTPUT, "python": self.python,
                       "sites": self.sites, "nproc": NPROC if uid is not None else None}

@@ -25,6 +25,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from ctrlmodels.exercises._units import UNIT_CACHE_VARIABLE  # noqa: E402
 from instructor import checks, grade, lms, sandbox  # noqa: E402
 
 SOURCE = ROOT / "instructor" / "sources" / "01-circuits-and-mechanics.ipynb"
@@ -291,6 +292,39 @@ def test_unsafe_no_sandbox_runs_without_a_bubblewrap_that_does_not_work(tmp_path
     with sandbox.Sandbox(1, use_bwrap=None) as box:   # what --unsafe-no-sandbox asks for
         assert box.bwrap is False
         assert box._wrap(tmp_path) == []
+
+
+UNIT_CACHE_SEEN = """import os
+from ctrlmodels.exercises import _units
+folder = str(_units.registry().get().cache_folder)
+seen = [folder, sorted(os.listdir(folder)) if os.path.isdir(folder) else None]"""
+
+
+@pytest.mark.integration
+def test_each_run_gets_its_own_copy_of_the_graders_unit_cache(tmp_path, monkeypatch):
+    import nbformat
+    cache = tmp_path / "units"
+    cache.mkdir(mode=0o700)
+    monkeypatch.setenv(UNIT_CACHE_VARIABLE, str(cache))
+    notebook = tmp_path / "seen.ipynb"
+    nbformat.write(nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(UNIT_CACHE_SEEN)]),
+                   notebook)
+    with sandbox.Sandbox(1) as box:   # warms the cache for the runs' Python
+        warmed = {p.name: p.stat().st_mtime_ns for p in cache.iterdir()}
+        run = box.run(notebook, ["seen"], sandbox.Limits())
+    folder, names = run.answers["seen"]
+    assert Path(folder).name == sandbox.UNIT_CACHE and not Path(folder).is_relative_to(cache)
+    assert names == sorted(warmed)   # the kernel found its registry there and wrote nothing
+    assert {p.name: p.stat().st_mtime_ns for p in cache.iterdir()} == warmed
+
+
+def test_a_unit_cache_others_can_write_stops_the_grader(tmp_path, monkeypatch):
+    cache = tmp_path / "units"
+    cache.mkdir(mode=0o700)
+    cache.chmod(0o777)
+    monkeypatch.setenv(UNIT_CACHE_VARIABLE, str(cache))
+    with pytest.raises(sandbox.SandboxError, match="CTRLMODELS_UNIT_CACHE=.* no one else"):
+        sandbox.Sandbox(1)
 
 
 def test_the_ci_script_installs_bubblewrap():

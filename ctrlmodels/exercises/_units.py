@@ -9,9 +9,16 @@ pint's expression evaluator, so ``"10**10**10 s"`` cannot keep a grader busy.
 from __future__ import annotations
 
 import functools
+import json
 import math
 import numbers
+import platform
 import re
+import subprocess
+import sys
+from pathlib import Path
+
+from .._private import private_folder
 
 
 class AnswerError(ValueError):
@@ -28,12 +35,56 @@ _UNIT_TEXT = re.compile(r"[A-Za-zµμ%/*^()\s\d.-]{1,80}")
 _POWER = re.compile(r"(?:\^|\*\*)\s*(?:-?\d{1,2}|\(\s*-?\d{1,2}\s*\))(?!\s*(?:\^|\*\*|\d))")
 
 
+UNIT_CACHE_VARIABLE = "CTRLMODELS_UNIT_CACHE"
+
+
 @functools.cache
 def registry():
-    """The pint application registry, imported on first use (pint takes a while to load)."""
-    import pint
+    """The pint application registry, imported on first use.
 
+    pint takes 0.2 s to parse its unit definitions. Where $CTRLMODELS_UNIT_CACHE names a
+    private folder (:func:`ctrlmodels._private.private_folder`; the test run and the
+    grader's sandboxes set it) and nothing has used the registry yet, pint builds it from
+    its cache of them there instead: the same registry object, in 0.03 s."""
+    import pint
+    from pint.registry import LazyRegistry
+
+    folder = private_folder(UNIT_CACHE_VARIABLE)
+    pending = pint.get_application_registry().get()
+    if folder is not None and type(pending) is LazyRegistry:   # not built yet
+        pending.__dict__["params"][1]["cache_folder"] = folder    # the arguments it is built with
     return pint.get_application_registry()
+
+
+# run by warm_unit_cache in the interpreter to serve: pint writes its cache in a folder of
+# its own, whose files are then moved into the cache whole (a reader never sees half a file)
+_WARM = ("import os, site, sys, tempfile; [site.addsitedir(d) for d in sys.argv[2:]]; "
+         "import pint; work = tempfile.mkdtemp(dir=sys.argv[1]); "
+         "pint.UnitRegistry(cache_folder=work).Quantity(1, 's'); "
+         "[os.replace(os.path.join(work, n), os.path.join(sys.argv[1], n)) "
+         "for n in os.listdir(work)]; os.rmdir(work)")
+
+
+def warm_unit_cache(folder: Path, python: str = sys.executable, sites=(),
+                    python_version: str = platform.python_version()) -> None:
+    """Fill the private ``folder`` with pint's cache of its unit registry as ``python`` (of
+    version ``python_version``, with the site directories ``sites`` added) builds it,
+    unless it holds one already: pint names its entries by the Python version, and a
+    cache that many processes read is written before they start, never beside them."""
+    import importlib.metadata
+
+    pint_version = importlib.metadata.version("pint")
+    for header in Path(folder).glob("*.json"):
+        try:
+            fields = json.loads(header.read_text(encoding="utf-8"))
+        except (OSError, ValueError):
+            continue
+        if isinstance(fields, dict) and fields.get("converter_id") == "build_cache" \
+                and fields.get("python_version") == python_version \
+                and fields.get("pint_version") == pint_version:
+            return
+    subprocess.run([python, "-I", "-c", _WARM, str(folder), *sites], check=True,
+                   capture_output=True, timeout=120)
 
 
 def spell(text: str) -> str:
