@@ -173,7 +173,8 @@ class Sandbox:
         for self.bwrap in tries:   # the first setup that works
             for self.python, self.sites in _interpreters():
                 if self._probe():
-                    if self.unit_cache is not None:
+                    if self.unit_cache is not None:   # for the grader's processes and the runs'
+                        warm_unit_cache(self.unit_cache)
                         warm_unit_cache(self.unit_cache, self.python, self.sites,
                                         self.python_version)
                     return

@@ -60,10 +60,13 @@ def registry_in_a_fresh_python(cache: str | None, pint_first: bool = False) -> l
 def test_the_registry_is_built_from_a_warmed_private_cache_and_reads_the_same(tmp_path):
     cache = tmp_path / "units"
     cache.mkdir(mode=0o700)
-    _units.warm_unit_cache(cache)
+
     def written():
         return {p.name: p.stat().st_mtime_ns for p in cache.iterdir()}
 
+    assert registry_in_a_fresh_python(str(cache))[0] == "None"   # not filled: not used
+    assert written() == {}                                       # nor written
+    _units.warm_unit_cache(cache)
     warmed = written()
     assert any(name.endswith(".pickle") for name in warmed)
     folder, rpm, _ = registry_in_a_fresh_python(str(cache))
@@ -80,8 +83,10 @@ def test_a_registry_already_in_use_is_left_as_it_was(tmp_path):
     # a student's quantities made before the first check stay compatible with the check's
     cache = tmp_path / "units"
     cache.mkdir(mode=0o700)
+    _units.warm_unit_cache(cache)
+    warmed = sorted(cache.iterdir())
     assert registry_in_a_fresh_python(str(cache), pint_first=True)[0] == "None"
-    assert list(cache.iterdir()) == []
+    assert sorted(cache.iterdir()) == warmed
 
 
 def test_a_unit_cache_others_can_write_is_refused(tmp_path, monkeypatch):

@@ -44,16 +44,36 @@ def registry():
 
     pint takes 0.2 s to parse its unit definitions. Where $CTRLMODELS_UNIT_CACHE names a
     private folder (:func:`ctrlmodels._private.private_folder`; the test run and the
-    grader's sandboxes set it) and nothing has used the registry yet, pint builds it from
-    its cache of them there instead: the same registry object, in 0.03 s."""
+    grader's sandboxes set it) that :func:`warm_unit_cache` has filled for this Python,
+    and nothing has used the registry yet, pint builds it from its cache there instead:
+    the same registry object, in 0.03 s. A folder not filled yet is left alone (pint
+    writes its cache files in place, so only ``warm_unit_cache`` writes them)."""
     import pint
     from pint.registry import LazyRegistry
 
     folder = private_folder(UNIT_CACHE_VARIABLE)
     pending = pint.get_application_registry().get()
-    if folder is not None and type(pending) is LazyRegistry:   # not built yet
-        pending.__dict__["params"][1]["cache_folder"] = folder    # the arguments it is built with
+    if folder is not None and type(pending) is LazyRegistry \
+            and _is_warm(folder, platform.python_version()):         # and not built yet
+        pending.__dict__["params"][1]["cache_folder"] = folder   # the arguments it is built with
     return pint.get_application_registry()
+
+
+def _is_warm(folder: Path, python_version: str) -> bool:
+    """Whether ``folder`` holds pint's built registry for ``python_version`` and this pint."""
+    import importlib.metadata
+
+    pint_version = importlib.metadata.version("pint")
+    for header in Path(folder).glob("*.json"):
+        try:
+            fields = json.loads(header.read_text(encoding="utf-8"))
+        except (OSError, ValueError):
+            continue
+        if isinstance(fields, dict) and fields.get("converter_id") == "build_cache" \
+                and fields.get("python_version") == python_version \
+                and fields.get("pint_version") == pint_version:
+            return True
+    return False
 
 
 # run by warm_unit_cache in the interpreter to serve: pint writes its cache in a folder of
@@ -69,20 +89,10 @@ def warm_unit_cache(folder: Path, python: str = sys.executable, sites=(),
                     python_version: str = platform.python_version()) -> None:
     """Fill the private ``folder`` with pint's cache of its unit registry as ``python`` (of
     version ``python_version``, with the site directories ``sites`` added) builds it,
-    unless it holds one already: pint names its entries by the Python version, and a
-    cache that many processes read is written before they start, never beside them."""
-    import importlib.metadata
-
-    pint_version = importlib.metadata.version("pint")
-    for header in Path(folder).glob("*.json"):
-        try:
-            fields = json.loads(header.read_text(encoding="utf-8"))
-        except (OSError, ValueError):
-            continue
-        if isinstance(fields, dict) and fields.get("converter_id") == "build_cache" \
-                and fields.get("python_version") == python_version \
-                and fields.get("pint_version") == pint_version:
-            return
+    unless it holds one already: pint names its entries by the Python version, and its
+    files are moved in whole, so a process reading them never sees half of one."""
+    if _is_warm(folder, python_version):
+        return
     subprocess.run([python, "-I", "-c", _WARM, str(folder), *sites], check=True,
                    capture_output=True, timeout=120)
 
