@@ -10,7 +10,7 @@ from pathlib import Path
 
 
 def private_folder(variable: str) -> Path | None:
-    """The folder ``$variable`` names, or None when it is unset or empty.
+    """The folder ``$variable`` names, or None when it is unset or set to "".
 
     Raises ValueError if the folder is not this user's own, or others can write to it."""
     name = os.environ.get(variable)

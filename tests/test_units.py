@@ -66,14 +66,14 @@ def test_the_registry_is_built_from_a_warmed_private_cache_and_reads_the_same(tm
 
     assert registry_in_a_fresh_python(str(cache))[0] == "None"   # not filled: not used
     assert written() == {}                                       # nor written
-    _units.warm_unit_cache(cache)
+    assert _units.warm_unit_cache(cache)
     warmed = written()
     assert any(name.endswith(".pickle") for name in warmed)
     folder, rpm, _ = registry_in_a_fresh_python(str(cache))
     assert folder == str(cache)
     assert rpm == pytest.approx(600 * 2 * math.pi / 60, rel=1e-12)   # 62.83 rad/s by hand
     assert written() == warmed                          # read, nothing written again
-    _units.warm_unit_cache(cache)                       # warm already: left as it is
+    assert _units.warm_unit_cache(cache)                # warm already: left as it is
     assert written() == warmed
     assert registry_in_a_fresh_python(None)[:2] == ["None", rpm]
 
@@ -87,6 +87,13 @@ def test_a_registry_already_in_use_is_left_as_it_was(tmp_path):
     warmed = sorted(cache.iterdir())
     assert registry_in_a_fresh_python(str(cache), pint_first=True)[0] == "None"
     assert sorted(cache.iterdir()) == warmed
+
+
+def test_a_cache_that_cannot_be_filled_is_not_used_and_stops_nothing(tmp_path):
+    cache = tmp_path / "units"
+    cache.mkdir(mode=0o700)
+    assert _units.warm_unit_cache(cache, python=str(tmp_path / "no-python")) is False
+    assert list(cache.iterdir()) == []
 
 
 def test_a_unit_cache_others_can_write_is_refused(tmp_path, monkeypatch):

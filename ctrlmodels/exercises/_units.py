@@ -86,15 +86,21 @@ _WARM = ("import os, site, sys, tempfile; [site.addsitedir(d) for d in sys.argv[
 
 
 def warm_unit_cache(folder: Path, python: str = sys.executable, sites=(),
-                    python_version: str = platform.python_version()) -> None:
+                    python_version: str = platform.python_version()) -> bool:
     """Fill the private ``folder`` with pint's cache of its unit registry as ``python`` (of
     version ``python_version``, with the site directories ``sites`` added) builds it,
     unless it holds one already: pint names its entries by the Python version, and its
-    files are moved in whole, so a process reading them never sees half of one."""
-    if _is_warm(folder, python_version):
-        return
-    subprocess.run([python, "-I", "-c", _WARM, str(folder), *sites], check=True,
-                   capture_output=True, timeout=120)
+    files are moved in whole, so a process reading them never sees half of one.
+
+    Returns whether the folder holds that cache now; where it cannot be filled (a full
+    disk, an interpreter that fails), each process builds its registry as without one."""
+    if not _is_warm(folder, python_version):
+        try:
+            subprocess.run([python, "-I", "-c", _WARM, str(folder), *sites],
+                           capture_output=True, timeout=120)
+        except (OSError, subprocess.SubprocessError):
+            return False
+    return _is_warm(folder, python_version)
 
 
 def spell(text: str) -> str:

@@ -161,7 +161,8 @@ def _nonzero_somewhere(expr) -> bool:
 def _lowest_terms(expr):
     """``expr`` over one denominator in lowest terms, as sympy's ``cancel`` gives it; only an
     expression that is not a rational function (a root, an exponential) is then simplified,
-    since ``simplify`` takes 10 to 100 ms where ``cancel`` has nothing left to do."""
+    since ``simplify`` took 33 ms a call on the tests' wrong answers where ``cancel`` had
+    left nothing to do."""
     cancelled = sympy.cancel(sympy.together(expr))
     return cancelled if cancelled.is_rational_function() else sympy.simplify(cancelled)
 
