@@ -77,12 +77,14 @@ def _is_warm(folder: Path, python_version: str) -> bool:
 
 
 # run by warm_unit_cache in the interpreter to serve: pint writes its cache in a folder of
-# its own, whose files are then moved into the cache whole (a reader never sees half a file)
+# its own, whose files are then moved into the cache whole (a reader never sees half a file),
+# the pickles before the headers that _is_warm looks for
 _WARM = ("import os, site, sys, tempfile; [site.addsitedir(d) for d in sys.argv[2:]]; "
          "import pint; work = tempfile.mkdtemp(dir=sys.argv[1]); "
          "pint.UnitRegistry(cache_folder=work).Quantity(1, 's'); "
          "[os.replace(os.path.join(work, n), os.path.join(sys.argv[1], n)) "
-         "for n in os.listdir(work)]; os.rmdir(work)")
+         "for n in sorted(os.listdir(work), key=lambda n: n.endswith('.json'))]; "
+         "os.rmdir(work)")
 
 
 def warm_unit_cache(folder: Path, python: str = sys.executable, sites=(),
