@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from playwright.sync_api import expect
 
 from ctrlmodels import MassSpringDamper, analysis
 from ctrlmodels.microsims.msd_simulator import (POINTS, RANGES, REGIME_COLORS,
@@ -203,9 +204,14 @@ def check_keyboard(page, root) -> None:
     assert _value(root, "m") == before
     for action, key, excitation in (("impulse", "Enter", "impulse"), ("reset", "Space", "rest"),
                                     ("step", "Space", "step")):
-        root.locator(f'button[data-action="{action}"]').focus()
+        button = root.locator(f'button[data-action="{action}"]')
+        button.focus()
+        expect(button).to_be_focused()
         page.keyboard.press(key)
-        assert root.evaluate("el => el.dataset.excitation") == excitation
+        # the click follows the key (Space's on its keyup): waited for, since in JupyterLab
+        # the excitation was not yet set when the press returned in two whole runs of four
+        # on 2026-12-22, under load (which key, not recorded; the cause not found)
+        expect(root).to_have_attribute("data-excitation", excitation, timeout=5000)
     assert root.evaluate("el => el.dataset.playing") == "true", "Step plays the motion"
 
 
