@@ -37,13 +37,9 @@ def transfer_functions() -> list:
     return found
 
 
-def simplified(expr, variable=derivation.s):
+def simplified(expr):
     """The baseline: ``monic_coefficients`` as it was, with ``simplify`` for each one."""
-    num, den = sympy.fraction(sympy.cancel(expr))
-    num, den = sympy.Poly(num, variable), sympy.Poly(den, variable)
-    lead = den.LC()
-    return ([sympy.simplify(c / lead) for c in num.all_coeffs()],
-            [sympy.simplify(c / lead) for c in den.all_coeffs()])
+    return derivation.monic_coefficients(expr, reduce=sympy.simplify)
 
 
 def timed(function, expressions) -> tuple[list[float], list]:

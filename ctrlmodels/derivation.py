@@ -234,15 +234,16 @@ def state_space(laws: Laws, outputs: tuple[str, ...]):
     return f.jacobian(x), f.jacobian(u), y.jacobian(x), y.jacobian(u)
 
 
-def monic_coefficients(expr, variable=s):
+def monic_coefficients(expr, variable=s, reduce=sympy.cancel):
     """Numerator and denominator coefficients of a rational ``expr``, denominator monic,
-    each a rational function of the parameters in lowest terms by sympy's ``cancel``
-    (``simplify`` gives equal ones in 2.5 times as long: ``benchmarks/bench_derivation.py``)."""
+    each a rational function of the parameters put in lowest terms by ``reduce``
+    (sympy's ``cancel``; ``simplify`` gives equal ones in 2.5 times as long:
+    ``benchmarks/bench_derivation.py``)."""
     num, den = sympy.fraction(sympy.cancel(expr))
     num, den = sympy.Poly(num, variable), sympy.Poly(den, variable)
     lead = den.LC()
-    return ([sympy.cancel(c / lead) for c in num.all_coeffs()],
-            [sympy.cancel(c / lead) for c in den.all_coeffs()])
+    return ([reduce(c / lead) for c in num.all_coeffs()],
+            [reduce(c / lead) for c in den.all_coeffs()])
 
 
 @stored
